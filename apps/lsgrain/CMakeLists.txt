@@ -1,0 +1,13 @@
+find_package(CLI11 REQUIRED)
+add_executable(lsgrain_cli
+  main.cpp
+  terminal.cpp
+  cmd_shape.cpp
+  cmd_mesh2vdb.cpp
+  cmd_vdb2mesh.cpp
+  cmd_generate.cpp
+)
+set_target_properties(lsgrain_cli PROPERTIES OUTPUT_NAME lsgrain)
+target_link_libraries(lsgrain_cli PRIVATE lsgrain::lsgrain CLI11::CLI11)
+target_compile_options(lsgrain_cli PRIVATE -Wall -Wextra)
+install(TARGETS lsgrain_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

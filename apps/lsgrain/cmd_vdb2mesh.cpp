@@ -1,0 +1,48 @@
+// lsgrain vdb2mesh IN.vdb -o OUT.{stl,obj,ply}: zero iso-surface of a level-set grid.
+#include "commands.h"
+#include "terminal.h"
+
+#include "lsgrain/error.h"
+#include "lsgrain/io/vdb_file.h"
+#include "lsgrain/levelset/to_mesh.h"
+#include "lsgrain/mesh/save_mesh.h"
+
+#include <iostream>
+
+namespace lsgrain::cli {
+
+void addVdb2MeshCommand(CLI::App& app)
+{
+    auto* cmd = app.add_subcommand("vdb2mesh", "mesh an iso-surface of a level-set grid (tools::volumeToMesh)");
+    struct Args {
+        std::string input, output, grid;
+        double iso = 0.0;
+    };
+    auto args = std::make_shared<Args>();
+    cmd->add_option("input", args->input, "input .vdb file")->required();
+    cmd->add_option("-o,--output", args->output, "output mesh: .stl (binary), .obj or .ply (binary)")->required();
+    cmd->add_option("--grid", args->grid, "grid name (default: the first float level set)");
+    cmd->add_option("--iso", args->iso, "iso-value, m (0 = the surface; must lie inside the narrow band)")
+        ->capture_default_str();
+    cmd->callback([args] {
+        const auto grids = readLevelSets(args->input);
+        openvdb::FloatGrid::Ptr grid = grids.front();
+        if (!args->grid.empty()) {
+            grid = nullptr;
+            for (const auto& g : grids)
+                if (g->getName() == args->grid) grid = g;
+            if (!grid) throw Error(args->input + ": no level-set grid named '" + args->grid + "'");
+        }
+        const double bg = grid->background();
+        if (!(std::abs(args->iso) < bg))
+            throw Error("--iso " + std::to_string(args->iso) + " m lies outside the narrow band (|iso| < " +
+                        std::to_string(bg) + " m)");
+        const Mesh mesh = levelSetToMesh(*grid, args->iso);
+        if (mesh.empty()) throw Error(args->input + ": grid '" + grid->getName() + "' has an empty surface");
+        throwIfInterrupted();
+        saveMesh(mesh, args->output);
+        std::cerr << "lsgrain: wrote " << args->output << " (" << mesh.triangles.size() << " triangles)\n";
+    });
+}
+
+}  // namespace lsgrain::cli

@@ -1,0 +1,12 @@
+// Each subcommand registers itself on the CLI11 app and runs through a callback.
+#pragma once
+#include <CLI/CLI.hpp>
+
+namespace lsgrain::cli {
+
+void addShapeCommand(CLI::App& app);
+void addMesh2VdbCommand(CLI::App& app);
+void addVdb2MeshCommand(CLI::App& app);
+void addGenerateCommand(CLI::App& app);
+
+}  // namespace lsgrain::cli

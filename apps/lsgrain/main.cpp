@@ -1,0 +1,42 @@
+// lsgrain: command-line front end. Thin: parse options, call the library, print.
+#include "commands.h"
+#include "terminal.h"
+
+#include "lsgrain/error.h"
+#include "lsgrain/version.h"
+
+#include <cstdio>
+#include <memory>
+#include <tbb/global_control.h>
+
+int main(int argc, char** argv)
+{
+    CLI::App app{"lsgrain " LSGRAIN_VERSION
+                 ": ballast scans to OpenVDB level sets, shape measures, abrasion and LS-DEM"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", LSGRAIN_VERSION);
+    int threads = 0;
+    app.add_option("--threads,-j", threads, "worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
+    std::unique_ptr<tbb::global_control> limit;
+    app.parse_complete_callback([&] {
+        if (threads > 0)
+            limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
+    });
+    lsgrain::cli::addShapeCommand(app);
+    lsgrain::cli::addMesh2VdbCommand(app);
+    lsgrain::cli::addVdb2MeshCommand(app);
+    lsgrain::cli::addGenerateCommand(app);
+    lsgrain::cli::installInterruptHandler();
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    } catch (const lsgrain::Error& e) {
+        std::fprintf(stderr, "lsgrain: error: %s\n", e.what());
+        return lsgrain::cli::interrupted() ? 130 : 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "lsgrain: internal error: %s\n", e.what());
+        return 2;
+    }
+    return 0;
+}

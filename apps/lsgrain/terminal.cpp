@@ -1,0 +1,55 @@
+#include "terminal.h"
+
+#include "lsgrain/error.h"
+
+#include <csignal>
+#include <cstdio>
+#include <mutex>
+#include <unistd.h>
+
+namespace lsgrain::cli {
+namespace {
+volatile std::sig_atomic_t g_interrupted = 0;
+std::mutex g_ioMutex;
+extern "C" void onSignal(int) { g_interrupted = 1; }
+}  // namespace
+
+void installInterruptHandler()
+{
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+}
+
+bool interrupted() { return g_interrupted != 0; }
+
+void throwIfInterrupted()
+{
+    if (interrupted()) throw Error("interrupted: no output written");
+}
+
+void printWarning(const std::string& msg)
+{
+    std::lock_guard<std::mutex> lock(g_ioMutex);
+    std::fprintf(stderr, "lsgrain: warning: %s\n", msg.c_str());
+}
+
+Progress::Progress(std::string what, std::size_t total)
+    : what_(std::move(what)), total_(total), tty_(::isatty(STDERR_FILENO) == 1)
+{
+}
+
+Progress::~Progress()
+{
+    if (tty_ && done_ > 0) std::fprintf(stderr, "\n");
+}
+
+void Progress::step(const std::string& item)
+{
+    const std::size_t k = ++done_;
+    if (!tty_) return;
+    std::lock_guard<std::mutex> lock(g_ioMutex);
+    std::fprintf(stderr, "\r\033[K%s [%zu/%zu] %s", what_.c_str(), k, total_, item.c_str());
+    std::fflush(stderr);
+}
+
+}  // namespace lsgrain::cli

@@ -1,0 +1,39 @@
+configure_file(lsgrain/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/lsgrain/version.h @ONLY)
+
+# Sources that instantiate OpenVDB templates are few and kept apart: they dominate build time.
+add_library(lsgrain
+  lsgrain/mesh/mesh.cpp
+  lsgrain/mesh/units.cpp
+  lsgrain/mesh/clean_mesh.cpp
+  lsgrain/mesh/load_mesh.cpp
+  lsgrain/mesh/save_mesh.cpp
+  lsgrain/io/atomic_file.cpp
+  lsgrain/io/shape_table.cpp
+  lsgrain/io/vdb_file.cpp
+  lsgrain/levelset/from_mesh.cpp
+  lsgrain/levelset/to_mesh.cpp
+  lsgrain/levelset/mass_properties.cpp
+  lsgrain/levelset/grid_mass.cpp
+  lsgrain/shape/surface_measures.cpp
+  lsgrain/shape/shape_indices.cpp
+  lsgrain/shape/measure.cpp
+  lsgrain/particle.cpp
+  lsgrain/generate/ballast_generator.cpp
+)
+add_library(lsgrain::lsgrain ALIAS lsgrain)
+target_include_directories(lsgrain PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(lsgrain PUBLIC OpenVDB::openvdb TBB::tbb Eigen3::Eigen PRIVATE assimp::assimp)
+target_compile_options(lsgrain PRIVATE -Wall -Wextra)
+# nlohmann-json is header-only (Debian: nlohmann-json3-dev), used privately.
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(lsgrain PRIVATE nlohmann_json::nlohmann_json)
+
+install(TARGETS lsgrain EXPORT lsgrainTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY lsgrain DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/lsgrain/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lsgrain)

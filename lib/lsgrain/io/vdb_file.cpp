@@ -1,0 +1,48 @@
+#include "lsgrain/io/vdb_file.h"
+
+#include "lsgrain/error.h"
+#include "lsgrain/io/atomic_file.h"
+#include "lsgrain/version.h"
+
+#include <filesystem>
+
+namespace lsgrain {
+
+void writeVdb(const std::string& path, const openvdb::GridPtrVec& grids)
+{
+    openvdb::initialize();
+    AtomicFile out(path);
+    try {
+        openvdb::io::File file(out.tempPath());
+        openvdb::MetaMap meta;
+        meta.insertMeta("creator", openvdb::StringMetadata(std::string("lsgrain ") + LSGRAIN_VERSION));
+        file.write(grids, meta);
+        file.close();
+    } catch (const openvdb::Exception& e) {
+        throw Error(path + ": cannot write VDB: " + e.what());
+    }
+    out.commit();
+}
+
+std::vector<openvdb::FloatGrid::Ptr> readLevelSets(const std::string& path)
+{
+    openvdb::initialize();
+    if (!std::filesystem::is_regular_file(path)) throw Error(path + ": no such file");
+    std::vector<openvdb::FloatGrid::Ptr> out;
+    try {
+        openvdb::io::File file(path);
+        file.open(/*delayLoad=*/false);
+        openvdb::GridPtrVecPtr grids = file.getGrids();
+        file.close();
+        for (const auto& g : *grids) {
+            auto f = openvdb::gridPtrCast<openvdb::FloatGrid>(g);
+            if (f && f->getGridClass() == openvdb::GRID_LEVEL_SET) out.push_back(f);
+        }
+    } catch (const std::exception& e) {
+        throw Error(path + ": cannot read VDB: " + e.what());
+    }
+    if (out.empty()) throw Error(path + ": holds no float level-set grid");
+    return out;
+}
+
+}  // namespace lsgrain

@@ -1,0 +1,15 @@
+// levelSetFromMesh: narrow-band signed distance field of a closed mesh (Eq. 2).
+// Input: closed, outward-wound Mesh (m); voxel size (m); band half-width (voxels, each side).
+// Output: openvdb::FloatGrid, class level set, positive outside, background = halfWidth * voxel,
+// interior beyond the band as inactive negative tiles/voxels. Voids stay outside (positive).
+// The transform is a plain scale (index (0,0,0) at the world origin).
+#pragma once
+#include "lsgrain/mesh/mesh.h"
+
+#include <openvdb/openvdb.h>
+
+namespace lsgrain {
+
+openvdb::FloatGrid::Ptr levelSetFromMesh(const Mesh& mesh, double voxelSize, double halfWidthVoxels);
+
+}  // namespace lsgrain

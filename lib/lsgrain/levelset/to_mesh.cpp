@@ -1,0 +1,26 @@
+#include "lsgrain/levelset/to_mesh.h"
+
+#include <openvdb/tools/VolumeToMesh.h>
+
+namespace lsgrain {
+
+Mesh levelSetToMesh(const openvdb::FloatGrid& grid, double isovalue)
+{
+    std::vector<openvdb::Vec3s> points;
+    std::vector<openvdb::Vec3I> tris;
+    std::vector<openvdb::Vec4I> quads;
+    openvdb::tools::volumeToMesh(grid, points, tris, quads, isovalue, 0.0);
+    Mesh m;
+    m.vertices.reserve(points.size());
+    for (const auto& p : points) m.vertices.emplace_back(p[0], p[1], p[2]);
+    m.triangles.reserve(tris.size() + 2 * quads.size());
+    // OpenVDB winds level-set polygons inward; reverse them for outward normals.
+    for (const auto& q : quads) {
+        m.triangles.push_back({int(q[0]), int(q[2]), int(q[1])});
+        m.triangles.push_back({int(q[0]), int(q[3]), int(q[2])});
+    }
+    for (const auto& t : tris) m.triangles.push_back({int(t[0]), int(t[2]), int(t[1])});
+    return m;
+}
+
+}  // namespace lsgrain

@@ -1,0 +1,54 @@
+#include "lsgrain/mesh/save_mesh.h"
+
+#include "lsgrain/error.h"
+#include "lsgrain/io/atomic_file.h"
+
+#include <algorithm>
+#include <assimp/Exporter.hpp>
+#include <assimp/scene.h>
+#include <cctype>
+#include <filesystem>
+
+namespace lsgrain {
+
+void saveMesh(const Mesh& mesh, const std::string& path)
+{
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    const char* format = ext == ".stl" ? "stlb" : ext == ".obj" ? "objnomtl" : ext == ".ply" ? "plyb" : nullptr;
+    if (!format) throw Error(path + ": unknown mesh format '" + ext + "' (use .stl, .obj or .ply)");
+    if (mesh.triangles.empty()) throw Error(path + ": refusing to write an empty mesh");
+
+    aiScene scene;  // owns everything below; its destructor frees it
+    scene.mRootNode = new aiNode();
+    scene.mMaterials = new aiMaterial*[1]{new aiMaterial()};
+    scene.mNumMaterials = 1;
+    auto* am = new aiMesh();
+    scene.mMeshes = new aiMesh*[1]{am};
+    scene.mNumMeshes = 1;
+    scene.mRootNode->mMeshes = new unsigned[1]{0};
+    scene.mRootNode->mNumMeshes = 1;
+    am->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
+    am->mNumVertices = static_cast<unsigned>(mesh.vertices.size());
+    am->mVertices = new aiVector3D[am->mNumVertices];
+    for (unsigned i = 0; i < am->mNumVertices; ++i) {
+        const auto& v = mesh.vertices[i];
+        am->mVertices[i] = aiVector3D(ai_real(v.x()), ai_real(v.y()), ai_real(v.z()));
+    }
+    am->mNumFaces = static_cast<unsigned>(mesh.triangles.size());
+    am->mFaces = new aiFace[am->mNumFaces];
+    for (unsigned f = 0; f < am->mNumFaces; ++f) {
+        aiFace& face = am->mFaces[f];
+        face.mNumIndices = 3;
+        face.mIndices = new unsigned[3];
+        for (int c = 0; c < 3; ++c) face.mIndices[c] = static_cast<unsigned>(mesh.triangles[f][c]);
+    }
+
+    AtomicFile out(path);
+    Assimp::Exporter exporter;
+    if (exporter.Export(&scene, format, out.tempPath()) != AI_SUCCESS)
+        throw Error(path + ": cannot write mesh: " + exporter.GetErrorString());
+    out.commit();
+}
+
+}  // namespace lsgrain

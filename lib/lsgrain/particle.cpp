@@ -1,0 +1,38 @@
+#include "lsgrain/particle.h"
+
+#include "lsgrain/levelset/from_mesh.h"
+#include "lsgrain/version.h"
+
+#include <filesystem>
+
+namespace lsgrain {
+
+void validate(const ParticleOptions& o)
+{
+    if (!(o.resolution >= 8 && o.resolution <= 1000))
+        throw Error("resolution " + std::to_string(o.resolution) + " is out of range (8 to 1000 voxels per D_eq)");
+    if (!(o.halfWidthVoxels >= 3.0 && o.halfWidthVoxels <= 20.0))
+        throw Error("narrow-band half-width " + std::to_string(o.halfWidthVoxels) + " is out of range (3 to 20 voxels)");
+    if (!(o.density >= 1.0 && o.density <= 30000.0))
+        throw Error("density " + std::to_string(o.density) + " kg/m^3 is out of range (1 to 30000)");
+    if (!(o.epsilonVoxels >= 0.5 && o.epsilonVoxels <= o.halfWidthVoxels - 1.0))
+        throw Error("Heaviside eps " + std::to_string(o.epsilonVoxels) + " voxels is out of range (0.5 to half-width - 1)");
+}
+
+openvdb::FloatGrid::Ptr makeParticle(const LoadedMesh& lm, const ParticleOptions& options, const std::string& name)
+{
+    validate(options);
+    openvdb::initialize();
+    const double deq = equivalentDiameter(lm.report.volume);
+    auto grid = levelSetFromMesh(lm.mesh, deq / options.resolution, options.halfWidthVoxels);
+    grid->setName(name.empty() ? std::filesystem::path(lm.source).stem().string() : name);
+    grid->insertMeta("lsgrain_source", openvdb::StringMetadata(lm.source));
+    grid->insertMeta("lsgrain_units", openvdb::StringMetadata(toString(lm.units)));
+    grid->insertMeta("lsgrain_deq_m", openvdb::DoubleMetadata(deq));
+    grid->insertMeta("lsgrain_resolution", openvdb::Int32Metadata(options.resolution));
+    grid->insertMeta("lsgrain_half_width_voxels", openvdb::DoubleMetadata(options.halfWidthVoxels));
+    grid->insertMeta("lsgrain_version", openvdb::StringMetadata(LSGRAIN_VERSION));
+    return grid;
+}
+
+}  // namespace lsgrain

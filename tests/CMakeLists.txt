@@ -1,0 +1,33 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_executable(lsgrain_tests
+  test_main.cpp
+  support.cpp
+  test_clean_mesh.cpp
+  test_mesh_io.cpp
+  test_mass_properties.cpp
+  test_shape_indices.cpp
+  test_scans.cpp
+  test_generator.cpp
+)
+target_link_libraries(lsgrain_tests PRIVATE lsgrain::lsgrain Catch2::Catch2)
+target_compile_definitions(lsgrain_tests PRIVATE
+  LSGRAIN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+
+# Fast tests run by default; [long] ones carry the ctest label "long" (ctest -L long).
+catch_discover_tests(lsgrain_tests TEST_SPEC "~[long]" PROPERTIES LABELS unit)
+catch_discover_tests(lsgrain_tests TEST_SPEC "[long]" TEST_PREFIX "long:" PROPERTIES LABELS long)
+
+# End-to-end CLI checks: errors, atomic outputs, and that other readers open our VDB files.
+add_test(NAME cli.errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors.sh $<TARGET_FILE:lsgrain_cli>
+         ${CMAKE_CURRENT_BINARY_DIR}/cli_errors)
+add_test(NAME cli.vdb_readers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/vdb_readers.sh $<TARGET_FILE:lsgrain_cli>
+         ${CMAKE_CURRENT_BINARY_DIR}/cli_vdb)
+set_tests_properties(cli.errors cli.vdb_readers PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
+
+# find_package(lsgrain) from a user's project: install to a scratch prefix, build a consumer.
+add_test(NAME install.consumer COMMAND ${CMAKE_COMMAND}
+  -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_test -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+set_tests_properties(install.consumer PROPERTIES LABELS install)
