@@ -69,15 +69,20 @@ TEST_CASE("A.2 as printed over-counts a sphere by the predicted smoothing bias",
 TEST_CASE("sphere volume error shrinks with resolution (N = 25, 50, 100)", "[levelset]")
 {
     const double R = 0.03, V = 4.0 / 3.0 * M_PI * R * R * R;
-    double err[3];
     const int Ns[3] = {25, 50, 100};
-    for (int k = 0; k < 3; ++k) err[k] = std::abs(lsgrain::massProperties(*sphere(R, Ns[k], kCentre), 1.0).volume / V - 1.0);
-    std::printf("sphere volume error: N=25 %.3e, N=50 %.3e, N=100 %.3e; observed order %.2f, %.2f\n", err[0], err[1],
-                err[2], std::log2(err[0] / err[1]), std::log2(err[1] / err[2]));
-    CHECK(err[1] < err[0]);
-    CHECK(err[2] < err[1]);
-    // Second order expected (midpoint rule with a smooth Heaviside): demand better than first order.
-    CHECK(std::log2(err[0] / err[2]) / 2.0 > 1.0);
+    for (bool corrected : {false, true}) {
+        double err[3];
+        for (int k = 0; k < 3; ++k)
+            err[k] = std::abs(lsgrain::massProperties(*sphere(R, Ns[k], kCentre), 1.0, 1.5, corrected).volume / V - 1.0);
+        std::printf("sphere volume error (%s): N=25 %.3e, N=50 %.3e, N=100 %.3e; observed order %.2f, %.2f\n",
+                    corrected ? "corrected" : "A.2 as printed", err[0], err[1], err[2], std::log2(err[0] / err[1]),
+                    std::log2(err[1] / err[2]));
+        CHECK(err[1] < err[0]);
+        CHECK(err[2] < err[1]);
+        // At least second order: the midpoint rule with a smooth Heaviside (the correction removes
+        // the eps^2 term and leaves higher-order and lattice terms).
+        CHECK(std::log2(err[0] / err[2]) / 2.0 > 1.9);
+    }
 }
 
 TEST_CASE("interior tiles are counted exactly: sparse sum equals a dense recount", "[levelset]")

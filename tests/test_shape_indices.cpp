@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdio>
 
 namespace {
 
@@ -34,6 +35,8 @@ TEST_CASE("sphere: alpha_p ~ 0, F = E = 1, sphericity 1", "[shape]")
 {
     const auto m = test::scaled(test::icosphere(5), {0.03, 0.03, 0.03});
     const auto r = measure(m);
+    std::printf("sphere N=50: alpha_p %.3f deg, F %.4f, E %.4f, sphericity %.4f\n", r.indices.alphaPDeg,
+                r.indices.flakiness, r.indices.elongation, r.indices.sphericity);
     CHECK(r.indices.alphaPDeg < 0.5);  // acceptance: < 0.5 degrees
     // Lattice anisotropy of the voxelised sphere moves the axes by well under 0.5 %.
     CHECK(r.indices.flakiness == Approx(1.0).epsilon(0.005));
@@ -48,6 +51,8 @@ TEST_CASE("ellipsoid (2, 1, 0.5): F and E within 1 %", "[shape]")
 {
     const auto m = test::scaled(test::icosphere(5), {0.04, 0.02, 0.01});
     const auto r = measure(m);
+    std::printf("ellipsoid (2,1,0.5) N=50: F %.4f, E %.4f, L %.5f m, I %.5f m, S %.5f m\n", r.indices.flakiness,
+                r.indices.elongation, r.indices.L, r.indices.I, r.indices.S);
     CHECK(r.indices.flakiness == Approx(0.5).epsilon(0.01));
     CHECK(r.indices.elongation == Approx(0.5).epsilon(0.01));
     CHECK(r.indices.zingg == "bladed");
@@ -61,7 +66,8 @@ TEST_CASE("cube: alpha_p matches the analytic face mean within 1 degree", "[shap
     const double exact = cubeAlphaDeg();
     CHECK(exact == Approx(36.05).margin(0.01));  // the issue's figure, from the integral above
     const auto r = measure(test::box(0.02, 0.02, 0.02, 4));
-    INFO("cube alpha_p " << r.indices.alphaPDeg << " vs " << exact);
+    std::printf("cube N=50: alpha_p %.3f deg (analytic %.3f), volume error %+.3f %%, sphericity %.4f\n",
+                r.indices.alphaPDeg, exact, 100 * (r.mass.volume / 6.4e-5 - 1), r.indices.sphericity);
     CHECK(r.indices.alphaPDeg == Approx(exact).margin(1.0));
     CHECK(r.indices.flakiness == Approx(1.0).epsilon(0.005));
     CHECK(r.indices.elongation == Approx(1.0).epsilon(0.005));
@@ -91,4 +97,22 @@ TEST_CASE("Zingg classes follow the 2/3 limits", "[shape]")
     CHECK(lsgrain::zinggClass(0.5, 0.9) == "oblate");
     CHECK(lsgrain::zinggClass(0.9, 0.5) == "prolate");
     CHECK(lsgrain::zinggClass(0.5, 0.5) == "bladed");
+}
+
+TEST_CASE("an internal void stays empty in the level set", "[shape]")
+{
+    lsgrain::Mesh outer = test::scaled(test::icosphere(4), {0.03, 0.03, 0.03});
+    lsgrain::Mesh hole = test::scaled(test::icosphere(4), {0.015, 0.015, 0.015});
+    lsgrain::flipWinding(hole);
+    const int base = int(outer.vertices.size());
+    for (const auto& v : hole.vertices) outer.vertices.push_back(v);
+    for (auto t : hole.triangles) outer.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+    lsgrain::MeshReport rep;
+    const lsgrain::Mesh clean = lsgrain::cleanMesh(outer, "void", {}, rep);
+    REQUIRE(rep.voidShells == 1);
+    const auto r = measure(clean);
+    // Exact: polyhedral outer minus inner; level-set error at N = 50 is ~1e-4 (0.5 % allowed).
+    const double exact = test::polyhedral(clean, 1).volume;
+    CHECK(r.mass.volume == Approx(exact).epsilon(0.005));
+    CHECK(exact < 0.9 * test::polyhedral(test::scaled(test::icosphere(4), {0.03, 0.03, 0.03}), 1).volume);
 }

@@ -6,6 +6,7 @@ add_executable(lsgrain_cli
   cmd_mesh2vdb.cpp
   cmd_vdb2mesh.cpp
   cmd_generate.cpp
+  cmd_bench.cpp
 )
 set_target_properties(lsgrain_cli PROPERTIES OUTPUT_NAME lsgrain)
 target_link_libraries(lsgrain_cli PRIVATE lsgrain::lsgrain CLI11::CLI11)

@@ -35,8 +35,8 @@ void addVdb2MeshCommand(CLI::App& app)
         }
         const double bg = grid->background();
         if (!(std::abs(args->iso) < bg))
-            throw Error("--iso " + std::to_string(args->iso) + " m lies outside the narrow band (|iso| < " +
-                        std::to_string(bg) + " m)");
+            throw Error("--iso " + CLI::detail::to_string(args->iso) + " m lies outside the narrow band (|iso| < " +
+                        CLI::detail::to_string(bg) + " m)");
         const Mesh mesh = levelSetToMesh(*grid, args->iso);
         if (mesh.empty()) throw Error(args->input + ": grid '" + grid->getName() + "' has an empty surface");
         throwIfInterrupted();

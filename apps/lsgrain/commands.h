@@ -8,5 +8,6 @@ void addShapeCommand(CLI::App& app);
 void addMesh2VdbCommand(CLI::App& app);
 void addVdb2MeshCommand(CLI::App& app);
 void addGenerateCommand(CLI::App& app);
+void addBenchCommand(CLI::App& app);
 
 }  // namespace lsgrain::cli

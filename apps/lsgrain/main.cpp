@@ -14,6 +14,9 @@ int main(int argc, char** argv)
     CLI::App app{"lsgrain " LSGRAIN_VERSION
                  ": ballast scans to OpenVDB level sets, shape measures, abrasion and LS-DEM"};
     app.require_subcommand(1);
+    app.failure_message([](const CLI::App*, const CLI::Error& e) {
+        return std::string("lsgrain: error: ") + e.what() + " (see --help)\n";
+    });
     app.set_version_flag("--version", LSGRAIN_VERSION);
     int threads = 0;
     app.add_option("--threads,-j", threads, "worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
@@ -26,6 +29,7 @@ int main(int argc, char** argv)
     lsgrain::cli::addMesh2VdbCommand(app);
     lsgrain::cli::addVdb2MeshCommand(app);
     lsgrain::cli::addGenerateCommand(app);
+    lsgrain::cli::addBenchCommand(app);
     lsgrain::cli::installInterruptHandler();
     try {
         app.parse(argc, argv);

@@ -4,19 +4,29 @@
 #include "lsgrain/version.h"
 
 #include <filesystem>
+#include <sstream>
 
 namespace lsgrain {
+
+namespace {
+std::string num(double x)
+{
+    std::ostringstream s;
+    s << x;
+    return s.str();
+}
+}  // namespace
 
 void validate(const ParticleOptions& o)
 {
     if (!(o.resolution >= 8 && o.resolution <= 1000))
         throw Error("resolution " + std::to_string(o.resolution) + " is out of range (8 to 1000 voxels per D_eq)");
     if (!(o.halfWidthVoxels >= 3.0 && o.halfWidthVoxels <= 20.0))
-        throw Error("narrow-band half-width " + std::to_string(o.halfWidthVoxels) + " is out of range (3 to 20 voxels)");
+        throw Error("narrow-band half-width " + num(o.halfWidthVoxels) + " is out of range (3 to 20 voxels)");
     if (!(o.density >= 1.0 && o.density <= 30000.0))
-        throw Error("density " + std::to_string(o.density) + " kg/m^3 is out of range (1 to 30000)");
+        throw Error("density " + num(o.density) + " kg/m^3 is out of range (1 to 30000)");
     if (!(o.epsilonVoxels >= 0.5 && o.epsilonVoxels <= o.halfWidthVoxels - 1.0))
-        throw Error("Heaviside eps " + std::to_string(o.epsilonVoxels) + " voxels is out of range (0.5 to half-width - 1)");
+        throw Error("Heaviside eps " + num(o.epsilonVoxels) + " voxels is out of range (0.5 to half-width - 1)");
 }
 
 openvdb::FloatGrid::Ptr makeParticle(const LoadedMesh& lm, const ParticleOptions& options, const std::string& name)

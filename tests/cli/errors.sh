@@ -1,1 +1,71 @@
-exit 0
+#!/usr/bin/env bash
+# CLI error handling: bad inputs and options give one line on stderr naming the file and the
+# problem, a non-zero exit, and no output (no temporary left behind either).
+# usage: errors.sh LSGRAIN WORKDIR
+set -u
+bin=$1; work=$2
+rm -rf "$work"; mkdir -p "$work/out"
+py=$(command -v python3) || { echo "SKIP: python3 is needed to write the bad inputs"; exit 77; }
+"$bin" generate --out "$work/good" --count 1 --seed 3 2>/dev/null || { echo "FAIL: generate"; exit 1; }
+good="$work/good/ballast_000.stl"
+"$py" "$(dirname "$0")/make_bad_meshes.py" "$good" "$work/bad" || exit 1
+pass=0; fail=0
+ok()  { pass=$((pass+1)); echo "ok   $1"; }
+bad() { fail=$((fail+1)); echo "FAIL $1"; }
+
+# expect_error NAME PATTERN ARGS...: non-zero exit, exactly one stderr line, matching PATTERN,
+# and the output folder still empty.
+expect_error() {
+  local name=$1 pattern=$2; shift 2
+  "$bin" "$@" >"$work/stdout" 2>"$work/stderr"; local rc=$?
+  local lines; lines=$(grep -vc '^lsgrain: warning' "$work/stderr")
+  if [ $rc -eq 0 ]; then bad "$name: exit 0"; return; fi
+  if [ "$lines" -ne 1 ]; then bad "$name: $lines error lines: $(cat "$work/stderr")"; return; fi
+  if ! grep -qE "$pattern" "$work/stderr"; then bad "$name: message '$(cat "$work/stderr")' lacks /$pattern/"; return; fi
+  if [ -n "$(ls -A "$work/out")" ]; then bad "$name: left files: $(ls -A "$work/out")"; rm -f "$work/out"/* "$work/out"/.*tmp* 2>/dev/null; return; fi
+  ok "$name ($(head -c 150 "$work/stderr"))"
+}
+
+B=$work/bad
+for cmd in mesh2vdb shape; do
+  if [ $cmd = mesh2vdb ]; then o=(-o "$work/out/x.vdb"); else o=(--csv "$work/out/x.csv"); fi
+  expect_error "$cmd open"     "open.stl: mesh is open: [0-9]+ boundary edges" $cmd "$B/open.stl" "${o[@]}"
+  expect_error "$cmd empty"    "empty.stl: file is empty"                      $cmd "$B/empty.stl" "${o[@]}"
+  expect_error "$cmd garbage"  "garbage.stl: "                                  $cmd "$B/garbage.stl" "${o[@]}"
+  expect_error "$cmd nan"      "nan.stl: .*non-finite"                          $cmd "$B/nan.stl" "${o[@]}"
+  expect_error "$cmd flat"     "flat.stl: .*(no volume|zero)"                   $cmd "$B/flat.stl" "${o[@]}"
+  expect_error "$cmd huge"     "huge.stl: .*not a particle size"                $cmd "$B/huge.stl" "${o[@]}"
+  expect_error "$cmd missing"  "nowhere.stl"                                    $cmd "$B/nowhere.stl" "${o[@]}"
+  expect_error "$cmd resolution" "resolution"                                   $cmd "$good" --resolution 0 "${o[@]}"
+  expect_error "$cmd units"    "units"                                          $cmd "$good" --units km "${o[@]}"
+  expect_error "$cmd density"  "density"                                        $cmd "$good" --density -5 "${o[@]}"
+done
+# One bad file among good ones: nothing written (all or nothing) unless --skip-bad.
+expect_error "shape batch" "open.stl" shape "$good" "$B/open.stl" --csv "$work/out/x.csv"
+"$bin" shape "$good" "$B/open.stl" --skip-bad --csv "$work/out/skip.csv" 2>"$work/stderr"
+if [ $? -eq 0 ] && [ "$(wc -l <"$work/out/skip.csv")" -eq 2 ] && grep -q "skipped.*open.stl" "$work/stderr"; then ok "shape --skip-bad"; else bad "shape --skip-bad"; fi
+rm -f "$work/out"/*
+expect_error "vdb2mesh not-vdb" "garbage.stl: cannot read VDB" vdb2mesh "$B/garbage.stl" -o "$work/out/x.stl"
+"$bin" mesh2vdb "$good" -o "$work/good.vdb" 2>/dev/null || bad "mesh2vdb good"
+head -c 2000 "$work/good.vdb" > "$work/truncated.vdb"
+expect_error "vdb2mesh truncated" "truncated.vdb: cannot read VDB" vdb2mesh "$work/truncated.vdb" -o "$work/out/x.stl"
+expect_error "vdb2mesh grid" "no level-set grid named 'nope'" vdb2mesh "$work/good.vdb" --grid nope -o "$work/out/x.stl"
+expect_error "vdb2mesh format" "unknown mesh format" vdb2mesh "$work/good.vdb" -o "$work/out/x.xyz"
+expect_error "vdb2mesh iso" "outside the narrow band" vdb2mesh "$work/good.vdb" --iso 1 -o "$work/out/x.stl"
+
+# Inside-out input: same numbers as the original, with a warning.
+"$py" - "$good" "$work/flipped.stl" <<'PY'
+import struct, sys
+d = open(sys.argv[1], "rb").read(); n = struct.unpack_from("<I", d, 80)[0]
+out = bytearray(d[:84])
+for i in range(n):
+    t = d[84 + 50 * i: 84 + 50 * (i + 1)]
+    out += t[:12] + t[12:24] + t[36:48] + t[24:36] + t[48:50]
+open(sys.argv[2], "wb").write(out)
+PY
+"$bin" shape "$good" 2>/dev/null | tail -n 1 | cut -d, -f3- > "$work/a.csv"
+"$bin" shape "$work/flipped.stl" 2>"$work/stderr" | tail -n 1 | cut -d, -f3- > "$work/b.csv"
+if cmp -s "$work/a.csv" "$work/b.csv" && grep -q "inside-out" "$work/stderr"; then ok "inside-out flipped with a warning, same results"; else bad "inside-out"; fi
+
+echo "$pass passed, $fail failed"
+[ $fail -eq 0 ]

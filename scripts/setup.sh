@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Install lsgrain's build and test dependencies from Debian (12, bookworm) when missing.
+# Runs apt-get only if a package is absent; needs root (or sudo).
+set -euo pipefail
+pkgs=(cmake make g++ pkg-config
+      libopenvdb-dev libtbb-dev libeigen3-dev libassimp-dev libboost-iostreams-dev libimath-dev
+      libcli11-dev nlohmann-json3-dev catch2
+      python3 libopenvdb-tools python3-openvdb)
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "lsgrain setup: installing ${missing[*]}"
+  sudo=""; [ "$(id -u)" -eq 0 ] || sudo=sudo
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
