@@ -19,6 +19,11 @@ add_library(lsgrain
   lsgrain/shape/measure.cpp
   lsgrain/particle.cpp
   lsgrain/generate/ballast_generator.cpp
+  lsgrain/abrasion/firey_flow.cpp
+  lsgrain/abrasion/abrade_levels.cpp
+  lsgrain/abrasion/write_abrasion.cpp
+  lsgrain/io/abrasion_table.cpp
+  lsgrain/io/text_file.cpp
 )
 add_library(lsgrain::lsgrain ALIAS lsgrain)
 target_include_directories(lsgrain PUBLIC

@@ -9,5 +9,6 @@ void addMesh2VdbCommand(CLI::App& app);
 void addVdb2MeshCommand(CLI::App& app);
 void addGenerateCommand(CLI::App& app);
 void addBenchCommand(CLI::App& app);
+void addAbradeCommand(CLI::App& app);
 
 }  // namespace lsgrain::cli

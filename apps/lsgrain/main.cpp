@@ -30,6 +30,7 @@ int main(int argc, char** argv)
     lsgrain::cli::addVdb2MeshCommand(app);
     lsgrain::cli::addGenerateCommand(app);
     lsgrain::cli::addBenchCommand(app);
+    lsgrain::cli::addAbradeCommand(app);
     lsgrain::cli::installInterruptHandler();
     try {
         app.parse(argc, argv);

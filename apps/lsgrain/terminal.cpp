@@ -2,6 +2,7 @@
 
 #include "lsgrain/error.h"
 
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <mutex>
@@ -49,6 +50,17 @@ void Progress::step(const std::string& item)
     if (!tty_) return;
     std::lock_guard<std::mutex> lock(g_ioMutex);
     std::fprintf(stderr, "\r\033[K%s [%zu/%zu] %s", what_.c_str(), k, total_, item.c_str());
+    std::fflush(stderr);
+}
+
+void Progress::show(const std::string& text)
+{
+    if (!tty_) return;
+    std::lock_guard<std::mutex> lock(g_ioMutex);
+    const double now = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    if (now - lastShow_ < 0.2) return;
+    lastShow_ = now;
+    std::fprintf(stderr, "\r\033[K%s [%zu/%zu done] %s", what_.c_str(), done_.load(), total_, text.c_str());
     std::fflush(stderr);
 }
 

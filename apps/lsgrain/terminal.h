@@ -18,8 +18,10 @@ class Progress {
 public:
     Progress(std::string what, std::size_t total);
     ~Progress();
-    void step(const std::string& item);  ///< thread-safe
+    void step(const std::string& item);  ///< one item done (thread-safe)
+    void show(const std::string& text);  ///< status of work in progress, at most 5 per second (thread-safe)
 private:
+    double lastShow_ = 0.0;
     std::string what_;
     std::size_t total_;
     std::atomic<std::size_t> done_{0};

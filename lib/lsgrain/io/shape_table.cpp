@@ -1,7 +1,7 @@
 #include "lsgrain/io/shape_table.h"
 
 #include "lsgrain/error.h"
-#include "lsgrain/io/atomic_file.h"
+#include "lsgrain/io/text_file.h"
 
 #include <fstream>
 #include <iomanip>
@@ -10,18 +10,6 @@
 
 namespace lsgrain {
 namespace {
-
-void writeText(const std::string& path, const std::string& text)
-{
-    AtomicFile out(path);
-    {
-        std::ofstream f(out.tempPath(), std::ios::binary);
-        f << text;
-        f.close();
-        if (!f) throw Error(path + ": cannot write file");
-    }
-    out.commit();
-}
 
 std::string csvField(const std::string& s)
 {
@@ -56,7 +44,7 @@ std::string shapeCsv(const std::vector<ShapeRecord>& rows)
     return o.str();
 }
 
-void writeShapeCsv(const std::string& path, const std::vector<ShapeRecord>& rows) { writeText(path, shapeCsv(rows)); }
+void writeShapeCsv(const std::string& path, const std::vector<ShapeRecord>& rows) { writeTextFile(path, shapeCsv(rows)); }
 
 void writeShapeJson(const std::string& path, const std::vector<ShapeRecord>& rows)
 {
@@ -85,7 +73,7 @@ void writeShapeJson(const std::string& path, const std::vector<ShapeRecord>& row
                        {"area_m2", s.area},
                        {"sphericity", s.sphericity}});
     }
-    writeText(path, nlohmann::json{{"lsgrain_shape", arr}}.dump(2) + "\n");
+    writeTextFile(path, nlohmann::json{{"lsgrain_shape", arr}}.dump(2) + "\n");
 }
 
 }  // namespace lsgrain

@@ -69,16 +69,8 @@ MassProperties massProperties(const openvdb::FloatGrid& grid, double density, do
     const openvdb::CoordBBox bbox = grid.evalActiveVoxelBoundingBox();
     const openvdb::Coord ref = bbox.min() + openvdb::Coord(bbox.dim().x() / 2, bbox.dim().y() / 2, bbox.dim().z() / 2);
 
-    // Voxel weight: H(-phi) (A.1), optionally minus the smoothing bias c eps^2 d2M/dt2, with
-    // M(t) = sum H(t - phi) the moment of the body offset outward by t, c = 1/6 - 1/pi^2, and
-    // the second derivative by central differences with step h = 1 voxel (see docs/method.md).
-    const double h = g;
-    const double kappa = corrected ? (1.0 / 6.0 - 1.0 / (M_PI * M_PI)) * eps * eps / (h * h) : 0.0;
-    auto weight = [&](double phi) {
-        const double w0 = heaviside(-phi, eps);
-        if (kappa == 0.0 || std::abs(phi) >= eps + h) return w0;
-        return w0 - kappa * (heaviside(h - phi, eps) - 2.0 * w0 + heaviside(-h - phi, eps));
-    };
+    // Voxel weight: H(-phi), by default minus the smoothing bias (heaviside.h, docs/method.md).
+    const MassWeight weight(g, epsilonVoxels, corrected);
 
     // Leaf voxels (active and inactive): smoothed Heaviside weights, one accumulator per leaf.
     openvdb::tree::LeafManager<const openvdb::FloatTree> leaves(tree);

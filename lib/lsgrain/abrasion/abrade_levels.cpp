@@ -1,0 +1,72 @@
+#include "lsgrain/abrasion/abrade_levels.h"
+
+#include "lsgrain/error.h"
+#include "lsgrain/levelset/grid_mass.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace lsgrain {
+
+void validateLevels(const std::vector<double>& levels)
+{
+    if (levels.empty()) throw Error("no mass-loss level given");
+    for (std::size_t i = 0; i < levels.size(); ++i) {
+        if (!(levels[i] > 0.0 && levels[i] < 100.0))
+            throw Error("mass-loss level " + std::to_string(levels[i]) + " % is outside (0, 100)");
+        if (i > 0 && !(levels[i] > levels[i - 1]))
+            throw Error("mass-loss levels must increase strictly (got " + std::to_string(levels[i - 1]) + " then " +
+                        std::to_string(levels[i]) + ")");
+    }
+}
+
+std::string levelName(double pct)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "A%04.1f", pct);
+    return buf;
+}
+
+namespace {
+
+openvdb::FloatGrid::Ptr tagged(openvdb::FloatGrid::Ptr g, const openvdb::FloatGrid& input, double target, double loss,
+                               double time, std::int64_t steps, double b)
+{
+    for (auto it = input.beginMeta(); it != input.endMeta(); ++it) g->insertMeta(it->first, *it->second);
+    g->setName(levelName(target));
+    g->insertMeta("lsgrain_particle", openvdb::StringMetadata(input.getName()));
+    g->insertMeta("lsgrain_target_pct", openvdb::DoubleMetadata(target));
+    g->insertMeta("lsgrain_mass_loss_pct", openvdb::DoubleMetadata(loss));
+    g->insertMeta("lsgrain_flow_time_s", openvdb::DoubleMetadata(time));
+    g->insertMeta("lsgrain_steps", openvdb::Int64Metadata(steps));
+    g->insertMeta("lsgrain_b_m3_per_s", openvdb::DoubleMetadata(b));
+    g->setGridClass(openvdb::GRID_LEVEL_SET);
+    return g;
+}
+
+}  // namespace
+
+std::vector<AbrasionLevel> abradeToLevels(const openvdb::FloatGrid& initial, const AbrasionOptions& options,
+                                          const std::function<bool(const FireyFlow&)>& progress)
+{
+    validateLevels(options.levelsPct);
+    if (!(options.tolerancePct > 0.0 && options.tolerancePct <= 0.05))
+        throw Error("landing tolerance must lie in (0, 0.05] %");
+    const double V0 = massProperties(initial, 1.0, options.flow.epsilonVoxels).volume;
+    FireyFlow flow(initial, options.flow);
+    std::vector<AbrasionLevel> out;
+    out.push_back({0.0, 0.0, 0.0, 0, tagged(initial.deepCopy(), initial, 0.0, 0.0, 0.0, 0, options.flow.b)});
+    std::function<bool()> keepGoing;
+    if (progress) keepGoing = [&] { return progress(flow); };
+    for (double pct : options.levelsPct) {
+        flow.advanceTo(pct / 100.0, options.tolerancePct / 100.0, keepGoing);
+        flow.redistance();  // store a distance field
+        auto g = flow.snapshot();
+        const double loss = 100.0 * (1.0 - massProperties(*g, 1.0, options.flow.epsilonVoxels).volume / V0);
+        out.push_back({pct, loss, flow.time(), flow.steps(),
+                       tagged(g, initial, pct, loss, flow.time(), flow.steps(), options.flow.b)});
+    }
+    return out;
+}
+
+}  // namespace lsgrain

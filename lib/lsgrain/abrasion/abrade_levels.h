@@ -1,0 +1,41 @@
+// abradeToLevels: run FireyFlow from a fresh particle and record its level set at each mass-loss
+// level (section 3.1: A_l in {2.5, 5, 10, 20, 30} %). Each level is hit within `tolerancePct` by
+// shortening the last step, then redistanced, and its mass loss re-measured with the Appendix
+// integral (massProperties) against the fresh particle's. Grids are named "A02.5" etc. (level 0,
+// the fresh particle, is "A00.0") and carry the input's metadata plus lsgrain_target_pct,
+// lsgrain_mass_loss_pct, lsgrain_flow_time_s, lsgrain_steps, lsgrain_b_m3_per_s.
+#pragma once
+#include "lsgrain/abrasion/firey_flow.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace lsgrain {
+
+struct AbrasionOptions {
+    std::vector<double> levelsPct = {2.5, 5, 10, 20, 30};  ///< mass-loss levels, %
+    double tolerancePct = 0.01;  ///< landing tolerance of the stepping, % (absolute)
+    FireyOptions flow;
+};
+
+struct AbrasionLevel {
+    double targetPct = 0;       ///< requested level, %
+    double massLossPct = 0;     ///< measured (Appendix mass after redistancing), %
+    double time = 0;            ///< flow time, s
+    std::int64_t steps = 0;
+    openvdb::FloatGrid::Ptr grid;
+};
+
+/// Throws lsgrain::Error unless every level lies in (0, 100) and they increase strictly.
+void validateLevels(const std::vector<double>& levelsPct);
+
+/// "A02.5" for 2.5 %.
+std::string levelName(double pct);
+
+/// Returns level 0 (the input) followed by one entry per level. `progress` is called every step
+/// with the flow; returning false stops with lsgrain::Error("interrupted").
+std::vector<AbrasionLevel> abradeToLevels(const openvdb::FloatGrid& initial, const AbrasionOptions& options,
+                                          const std::function<bool(const FireyFlow&)>& progress = {});
+
+}  // namespace lsgrain

@@ -1,0 +1,275 @@
+#include "lsgrain/abrasion/firey_flow.h"
+
+#include "lsgrain/abrasion/curvature_kernel.h"
+#include "lsgrain/error.h"
+#include "lsgrain/levelset/heaviside.h"
+
+#include <array>
+#include <openvdb/tools/LevelSetTracker.h>
+#include <openvdb/tree/LeafManager.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+#include <vector>
+
+namespace lsgrain {
+namespace {
+
+using Tree = openvdb::FloatTree;
+using Leaf = Tree::LeafNodeType;
+constexpr int P = 10;                 // padded block edge: 8 + 1 each side
+constexpr int SX = P * P, SY = P;     // strides (z fastest, as in OpenVDB leaves)
+
+/// The 18 face and edge neighbours of a leaf: their data, or the tile value when absent.
+struct Neighbours {
+    std::array<const float*, 18> data;
+    std::array<float, 18> value;
+};
+const std::array<openvdb::Coord, 18> kOffsets = [] {
+    std::array<openvdb::Coord, 18> o{};
+    int n = 0;
+    for (int x = -1; x <= 1; ++x)
+        for (int y = -1; y <= 1; ++y)
+            for (int z = -1; z <= 1; ++z) {
+                const int nz = (x != 0) + (y != 0) + (z != 0);
+                if (nz == 1 || nz == 2) o[n++] = openvdb::Coord(x, y, z);
+            }
+    return o;
+}();
+
+inline double cutoff(double a, double beta, double gamma)
+{
+    if (a <= beta) return 1.0;
+    if (a >= gamma) return 0.0;
+    const double t = (gamma - a) / (gamma - beta);
+    return t * t * (3.0 - 2.0 * t);
+}
+
+}  // namespace
+
+void validate(const FireyOptions& o)
+{
+    if (!(o.b > 0.0 && std::isfinite(o.b))) throw Error("Firey rate b must be positive");
+    if (!(o.cfl > 0.0 && o.cfl <= 0.5)) throw Error("CFL factor must lie in (0, 0.5]");
+    if (o.redistanceEvery < 1) throw Error("redistance interval must be at least 1 step");
+    if (!(o.plateauVoxels >= o.epsilonVoxels + 1.0 && o.cutoffVoxels > o.plateauVoxels))
+        throw Error("speed cutoff must satisfy eps + 1 <= plateau < cutoff (voxels)");
+}
+
+struct FireyFlow::Impl {
+    FireyOptions opt;
+    openvdb::FloatGrid::Ptr grid;
+    double dx = 0, V0 = 0, interior = 0, band = 0, t = 0;
+    std::int64_t nSteps = 0, nRedist = 0;
+    std::uint64_t updates = 0, nActive = 0;
+    MassWeight weight{1, 1.5, true};
+    std::unique_ptr<openvdb::tree::LeafManager<Tree>> leaves;
+    std::vector<Neighbours> nbr;
+    std::vector<float> speed;   // per leaf, 512 values (m/s), 0 where inactive
+    std::vector<float> invGrad; // per leaf, 1/|grad phi| (distance = phi * invGrad, first order)
+    std::vector<double> sums;   // per leaf weight sums
+
+    /// Rebuild everything derived from the band topology (after construction and redistancing).
+    void rebuild()
+    {
+        leaves = std::make_unique<openvdb::tree::LeafManager<Tree>>(grid->tree());
+        const std::size_t n = leaves->leafCount();
+        nbr.resize(n);
+        speed.assign(n * Leaf::SIZE, 0.0f);
+        invGrad.assign(n * Leaf::SIZE, 1.0f);
+        sums.assign(n, 0.0);
+        const Tree& tree = grid->tree();
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& r) {
+            openvdb::tree::ValueAccessor<const Tree> acc(tree);
+            for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                const openvdb::Coord o = leaves->leaf(i).origin();
+                for (int k = 0; k < 18; ++k) {
+                    const openvdb::Coord c = o + openvdb::Coord(kOffsets[k].x() * 8, kOffsets[k].y() * 8, kOffsets[k].z() * 8);
+                    const Leaf* l = acc.probeConstLeaf(c);
+                    nbr[i].data[k] = l ? l->buffer().data() : nullptr;
+                    nbr[i].value[k] = l ? 0.0f : acc.getValue(c);
+                }
+            }
+        });
+        // Weight of everything that does not move: tiles and inactive leaf voxels (exactly 0 or 1).
+        double in = 0;
+        for (auto it = tree.cbeginValueOff(); it; ++it) in += weight(*it) * double(it.getVoxelCount());
+        interior = in;
+        nActive = tree.activeVoxelCount();
+        computeSpeeds();  // fills invGrad for the volume estimate
+        band = bandSum(0.0);
+    }
+
+    /// Fill a 10^3 block with phi/dx of leaf i and the faces/edges of its neighbours.
+    void gather(std::size_t i, float* blk) const
+    {
+        const float s = float(1.0 / dx);
+        const float* self = leaves->leaf(i).buffer().data();
+        for (int x = 0; x < 8; ++x)
+            for (int y = 0; y < 8; ++y)
+                for (int z = 0; z < 8; ++z) blk[(x + 1) * SX + (y + 1) * SY + z + 1] = s * self[(x << 6) | (y << 3) | z];
+        const Neighbours& nb = nbr[i];
+        for (int k = 0; k < 18; ++k) {
+            const openvdb::Coord d = kOffsets[k];
+            // Block range along each axis: -1 -> index 0 (neighbour's 7), 0 -> 1..8, +1 -> 9 (neighbour's 0).
+            int lo[3], hi[3];
+            for (int a = 0; a < 3; ++a) {
+                lo[a] = d[a] < 0 ? 0 : d[a] > 0 ? 9 : 1;
+                hi[a] = d[a] < 0 ? 0 : d[a] > 0 ? 9 : 8;
+            }
+            const float* src = nb.data[k];
+            for (int x = lo[0]; x <= hi[0]; ++x)
+                for (int y = lo[1]; y <= hi[1]; ++y)
+                    for (int z = lo[2]; z <= hi[2]; ++z) {
+                        float v = nb.value[k];
+                        if (src) v = src[(((x + 7) & 7) << 6) | (((y + 7) & 7) << 3) | ((z + 7) & 7)];
+                        blk[x * SX + y * SY + z] = s * v;
+                    }
+        }
+    }
+
+    /// Pass 1: speeds of every active voxel from the current field; returns max(w kappa), 1/m.
+    double computeSpeeds()
+    {
+        const double b = opt.b, beta = opt.plateauVoxels, gamma = opt.cutoffVoxels;
+        const double invDx = 1.0 / dx, invDx2 = invDx * invDx;
+        return tbb::parallel_reduce(
+            tbb::blocked_range<std::size_t>(0, leaves->leafCount()), 0.0,
+            [&](const auto& r, double kmax) {
+                float blk[P * P * P];
+                for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                    gather(i, blk);
+                    const Leaf& leaf = leaves->leaf(i);
+                    float* sp = &speed[i * Leaf::SIZE];
+                    float* ig = &invGrad[i * Leaf::SIZE];
+                    for (auto it = leaf.cbeginValueOn(); it; ++it) {
+                        const openvdb::Index n = it.pos();
+                        const int x = n >> 6, y = (n >> 3) & 7, z = n & 7;
+                        const float* p = blk + (x + 1) * SX + (y + 1) * SY + z + 1;
+                        const Curvature c = curvatureAt(p, SX, SY);
+                        ig[n] = c.normGrad > 0.1 ? float(1.0 / c.normGrad) : 1.0f;
+                        const double w = cutoff(std::abs(double(*p)) * ig[n], beta, gamma);
+                        double v = 0.0;
+                        if (w > 0.0) {
+                            if (c.gauss > 0.0 && c.kappa > 0.0) {  // Eq. 6: convex points only
+                                v = b * c.gauss * invDx2 * w * c.normGrad;
+                                kmax = std::max(kmax, w * c.kappa * invDx);
+                            }
+                        }
+                        sp[n] = float(v);
+                    }
+                }
+                return kmax;
+            },
+            [](double a, double c) { return std::max(a, c); });
+    }
+
+    /// Weight sum of the active voxels after phi += dt * speed (written when `write`).
+    double bandSum(double dt, bool write = false)
+    {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, leaves->leafCount()), [&](const auto& r) {
+            for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                Leaf& leaf = leaves->leaf(i);
+                float* phi = leaf.buffer().data();
+                const float* sp = &speed[i * Leaf::SIZE];
+                const float* ig = &invGrad[i * Leaf::SIZE];
+                double s = 0.0;
+                for (auto it = leaf.cbeginValueOn(); it; ++it) {
+                    const openvdb::Index n = it.pos();
+                    const float v = phi[n] + float(dt) * sp[n];
+                    if (write) phi[n] = v;
+                    s += weight(double(v) * ig[n]);
+                }
+                sums[i] = s;
+            }
+        });
+        double total = 0.0;
+        for (double s : sums) total += s;  // fixed order: deterministic
+        return total;
+    }
+
+    double volumeOf(double bandWeight) const { return (interior + bandWeight) * dx * dx * dx; }
+    double volumeNow() const { return volumeOf(band); }
+
+    void track()
+    {
+        openvdb::tools::LevelSetTracker<openvdb::FloatGrid> tracker(*grid);
+        tracker.track();
+        ++nRedist;
+        rebuild();
+    }
+};
+
+FireyFlow::FireyFlow(const openvdb::FloatGrid& initial, const FireyOptions& options) : m_(std::make_unique<Impl>())
+{
+    validate(options);
+    if (initial.getGridClass() != openvdb::GRID_LEVEL_SET || !initial.hasUniformVoxels())
+        throw Error("grid '" + initial.getName() + "' is not a level set with cubic voxels");
+    m_->opt = options;
+    m_->grid = initial.deepCopy();
+    m_->dx = initial.voxelSize()[0];
+    if (m_->grid->background() < (options.cutoffVoxels + 1.0) * m_->dx * 0.999)
+        throw Error("grid '" + initial.getName() + "': narrow band too thin for the flow (half-width must exceed cutoff + 1 voxel)");
+    m_->weight = MassWeight(m_->dx, options.epsilonVoxels, true);
+    m_->rebuild();
+    m_->V0 = m_->volumeNow();
+    if (!(m_->V0 > 0)) throw Error("grid '" + initial.getName() + "' encloses no volume");
+}
+
+FireyFlow::~FireyFlow() = default;
+
+double FireyFlow::step(double maxDt)
+{
+    Impl& m = *m_;
+    const double kmax = m.computeSpeeds();
+    if (!(kmax > 0.0)) throw Error("no convex point left to abrade");
+    const double dt = std::min(maxDt, m.opt.cfl * m.dx * m.dx / (m.opt.b * kmax));
+    m.band = m.bandSum(dt, true);
+    m.t += dt;
+    ++m.nSteps;
+    m.updates += m.nActive;
+    if (m.nSteps % m.opt.redistanceEvery == 0) m.track();
+    return dt;
+}
+
+void FireyFlow::advanceTo(double fraction, double tolerance, const std::function<bool()>& keepGoing)
+{
+    Impl& m = *m_;
+    if (!(fraction > 0.0 && fraction < 1.0)) throw Error("mass-loss target must lie in (0, 1)");
+    while (massLoss() < fraction - tolerance) {
+        if (keepGoing && !keepGoing()) throw Error("interrupted");
+        const double kmax = m.computeSpeeds();
+        if (!(kmax > 0.0)) throw Error("no convex point left to abrade");
+        double dt = m.opt.cfl * m.dx * m.dx / (m.opt.b * kmax);
+        const double before = massLoss();
+        double bandW = m.bandSum(dt);
+        double after = 1.0 - m.volumeOf(bandW) / m.V0;
+        // Overshoot: shorten the step by secant iteration on the (nearly linear) loss(dt).
+        for (int k = 0; k < 20 && after > fraction + tolerance; ++k) {
+            const double next = dt * (fraction - before) / (after - before);
+            dt = next;
+            bandW = m.bandSum(dt);
+            after = 1.0 - m.volumeOf(bandW) / m.V0;
+        }
+        m.band = m.bandSum(dt, true);
+        m.t += dt;
+        ++m.nSteps;
+        m.updates += m.nActive;
+        if (m.nSteps % m.opt.redistanceEvery == 0) m.track();
+        if (m.volumeNow() < std::pow(8.0 * m.dx, 3.0))
+            throw Error("particle shrank below 8 voxels across before reaching the mass-loss level");
+    }
+}
+
+void FireyFlow::redistance() { m_->track(); }
+double FireyFlow::volume() const { return m_->volumeNow(); }
+double FireyFlow::initialVolume() const { return m_->V0; }
+double FireyFlow::massLoss() const { return 1.0 - m_->volumeNow() / m_->V0; }
+double FireyFlow::time() const { return m_->t; }
+std::int64_t FireyFlow::steps() const { return m_->nSteps; }
+std::int64_t FireyFlow::redistancings() const { return m_->nRedist; }
+std::uint64_t FireyFlow::voxelUpdates() const { return m_->updates; }
+const FireyOptions& FireyFlow::options() const { return m_->opt; }
+const openvdb::FloatGrid& FireyFlow::grid() const { return *m_->grid; }
+openvdb::FloatGrid::Ptr FireyFlow::snapshot() const { return m_->grid->deepCopy(); }
+
+}  // namespace lsgrain

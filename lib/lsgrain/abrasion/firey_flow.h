@@ -1,0 +1,67 @@
+// FireyFlow: Firey's abrasion law (section 3.1) as Gaussian-curvature flow of a narrow-band
+// level set, phi_t = b K^ |grad phi| (Eq. 3 in geometric form), K^ = K where K > 0 and H > 0,
+// else 0 (Eq. 4-6): only convex points abrade. Explicit Euler; every step
+// dt = cfl dx^2 / (b max(w kappa)), kappa = k1 + k2 over the moving voxels (docs/abrasion.md).
+// Only active voxels move, with a smooth speed cutoff w(|phi|): 1 up to `plateauVoxels`, 0 from
+// `cutoffVoxels` (the medial axis inside would otherwise force tiny steps). TBB over leaf nodes,
+// double-buffered (speeds from the whole field first, then the update), redistancing and band
+// rebuild (tools::LevelSetTracker) every `redistanceEvery` steps. Volume (hence mass loss) is the
+// Appendix integral (levelset/grid_mass.h), kept up to date in the update pass.
+// Units: b in m^3/s (arbitrary: only shape against mass loss matters), time in s, lengths in m.
+// Deterministic: results do not depend on the thread count.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <openvdb/openvdb.h>
+
+namespace lsgrain {
+
+struct FireyOptions {
+    double b = 1.0;              ///< Firey rate constant, m^3/s
+    double cfl = 0.25;           ///< fraction of the explicit stability limit dx^2/(b kappa)
+    int redistanceEvery = 10;    ///< steps between redistancing + band rebuild
+    double plateauVoxels = 3.0;  ///< full speed for |phi| <= this
+    double cutoffVoxels = 4.0;   ///< zero speed for |phi| >= this (must be < band half-width)
+    double epsilonVoxels = 1.5;  ///< Heaviside half-width of the mass integral
+};
+
+/// Throws lsgrain::Error naming the bad option.
+void validate(const FireyOptions& options);
+
+class FireyFlow {
+public:
+    /// Deep-copies `initial` (a level set, uniform voxels, half-width > cutoffVoxels + 1).
+    explicit FireyFlow(const openvdb::FloatGrid& initial, const FireyOptions& options = {});
+    ~FireyFlow();
+    FireyFlow(const FireyFlow&) = delete;
+    FireyFlow& operator=(const FireyFlow&) = delete;
+
+    /// One explicit step of at most maxDt seconds; returns the dt taken.
+    double step(double maxDt = std::numeric_limits<double>::infinity());
+    /// Advance until the mass loss reaches `fraction` (0..1) within `tolerance` (absolute), by
+    /// shortening the last step. `keepGoing` is polled every step (return false to stop: throws
+    /// lsgrain::Error "interrupted").
+    void advanceTo(double fraction, double tolerance = 1e-4, const std::function<bool()>& keepGoing = {});
+    /// Redistance and rebuild the band now.
+    void redistance();
+
+    double volume() const;         ///< m^3, Appendix integral of the current field
+    double initialVolume() const;  ///< m^3
+    double massLoss() const;       ///< 1 - V/V0
+    double time() const;           ///< s
+    std::int64_t steps() const;
+    std::int64_t redistancings() const;
+    std::uint64_t voxelUpdates() const;  ///< active-voxel updates so far
+    const FireyOptions& options() const;
+
+    const openvdb::FloatGrid& grid() const;   ///< current state (changes with step())
+    openvdb::FloatGrid::Ptr snapshot() const; ///< deep copy of the current state
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_;
+};
+
+}  // namespace lsgrain
