@@ -14,6 +14,7 @@ add_library(lsgrain
   lsgrain/levelset/to_mesh.cpp
   lsgrain/levelset/mass_properties.cpp
   lsgrain/levelset/grid_mass.cpp
+  lsgrain/levelset/diagnostics.cpp
   lsgrain/shape/surface_measures.cpp
   lsgrain/shape/shape_indices.cpp
   lsgrain/shape/measure.cpp

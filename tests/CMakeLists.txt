@@ -10,6 +10,8 @@ add_executable(lsgrain_tests
   test_shape_indices.cpp
   test_scans.cpp
   test_generator.cpp
+  test_abrasion.cpp
+  test_abrasion_scans.cpp
 )
 target_link_libraries(lsgrain_tests PRIVATE lsgrain::lsgrain Catch2::Catch2)
 target_compile_definitions(lsgrain_tests PRIVATE

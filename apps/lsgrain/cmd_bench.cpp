@@ -4,6 +4,9 @@
 #include "commands.h"
 #include "options.h"
 
+#include "lsgrain/abrasion/abrade_levels.h"
+#include "lsgrain/io/vdb_file.h"
+#include "lsgrain/levelset/diagnostics.h"
 #include "lsgrain/levelset/grid_mass.h"
 #include "lsgrain/levelset/heaviside.h"
 #include "lsgrain/particle.h"
@@ -12,6 +15,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <openvdb/tools/SignedFloodFill.h>
 #include <tbb/global_control.h>
 
 namespace lsgrain::cli {
@@ -44,6 +48,80 @@ double denseVolume(const openvdb::FloatGrid& grid, double eps)
     return s0 * g * g * g;
 }
 
+/// The abrasion benchmark's particle (../shared/bench/abrasion): unit cube rounded by r = 0.15,
+/// D/dx = 50, 4 voxels of padding, voxel (i,j,k) sampling the SDF at i dx - c (as the baselines do).
+openvdb::FloatGrid::Ptr benchCube(double halfWidth)
+{
+    const double r = 0.15, a = 1 - 2 * r;
+    const double V = a * a * a + 6 * a * a * r + 3 * M_PI * a * r * r + 4.0 / 3 * M_PI * r * r * r;
+    const double dx = std::cbrt(6 * V / M_PI) / 50;
+    const int n = int(std::ceil(1.0 / dx)) + 1 + 8;
+    const double c = 0.5 * (n - 1) * dx;
+    openvdb::initialize();
+    auto g = openvdb::FloatGrid::create(float(halfWidth * dx));
+    g->setTransform(openvdb::math::Transform::createLinearTransform(dx));
+    g->setGridClass(openvdb::GRID_LEVEL_SET);
+    auto acc = g->getAccessor();
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+            for (int k = 0; k < n; ++k) {
+                const double p[3] = {i * dx - c, j * dx - c, k * dx - c};
+                double q[3], o = 0, m = -1e9;
+                for (int d = 0; d < 3; ++d) {
+                    q[d] = std::abs(p[d]) - (0.5 - r);
+                    o += std::max(q[d], 0.0) * std::max(q[d], 0.0);
+                    m = std::max(m, q[d]);
+                }
+                const double sd = std::sqrt(o) + std::min(m, 0.0) - r;
+                if (std::abs(sd) < halfWidth * dx) acc.setValue(openvdb::Coord(i, j, k), float(sd));
+            }
+    openvdb::tools::signedFloodFill(g->tree());
+    return g;
+}
+
+void addAbrasionBench(CLI::App& bench)
+{
+    auto* ab = bench.add_subcommand("abrade", "FireyFlow on the abrasion benchmark's rounded cube to 30 % (see scripts/bench_abrade.sh)");
+    auto out = std::make_shared<std::string>();
+    ab->add_option("--out", *out, "write the level grids (loss_025 ... loss_300) to this .vdb");
+    ab->callback([out] {
+        const auto cube = benchCube(5.0);
+        AbrasionOptions o;
+        const auto t0 = std::chrono::steady_clock::now();
+        std::uint64_t updates = 0;
+        const auto levels = abradeToLevels(*cube, o, [&](const FireyFlow& f) {
+            updates = f.voxelUpdates();
+            return true;
+        });
+        const double wall = seconds(t0);
+        std::printf("RESULT lsgrain steps=%lld wall=%.3fs voxel_updates=%.4g updates_per_s=%.4e threads=%d\n",
+                    (long long)levels.back().steps, wall, double(updates), updates / wall,
+                    int(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
+        openvdb::GridPtrVec grids;
+        for (std::size_t k = 1; k < levels.size(); ++k) {
+            auto g = levels[k].grid->deepCopy();
+            g->setName("loss_" + std::to_string(int(std::lround(levels[k].targetPct * 10))));
+            std::printf("  level %4.1f %%: loss %.3f %%, step %lld, t %.6e s\n", levels[k].targetPct,
+                        levels[k].massLossPct, (long long)levels[k].steps, levels[k].time);
+            grids.push_back(g);
+        }
+        if (!out->empty()) writeVdb(*out, grids);
+    });
+    auto* cmp = bench.add_subcommand("compare", "symmetric-difference volume between same-named level sets of two .vdb files");
+    auto files = std::make_shared<std::vector<std::string>>();
+    cmp->add_option("files", *files, "A.vdb B.vdb")->required()->expected(2);
+    cmp->callback([files] {
+        const auto a = readLevelSets((*files)[0]), b = readLevelSets((*files)[1]);
+        for (const auto& ga : a)
+            for (const auto& gb : b)
+                if (ga->getName() == gb->getName()) {
+                    const double V = massProperties(*ga, 1.0).volume;
+                    std::printf("RESULT compare grid=%s symmetric_difference=%.4e of V\n", ga->getName().c_str(),
+                                symmetricDifferenceVolume(*ga, *gb) / V);
+                }
+    });
+}
+
 }  // namespace
 
 void addBenchCommand(CLI::App& app)
@@ -60,6 +138,7 @@ void addBenchCommand(CLI::App& app)
     cmd->add_option("inputs", args->inputs, "mesh files")->required();
     cmd->add_option("--bench-threads", args->threads, "threads for the timing (default 1 = one core)")->capture_default_str();
     args->particle.add(*cmd);
+    addAbrasionBench(*bench);
     cmd->callback([args] {
         tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::max(1, args->threads));
         const ParticleOptions opts = args->particle.particle;

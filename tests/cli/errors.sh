@@ -67,5 +67,20 @@ PY
 "$bin" shape "$work/flipped.stl" 2>"$work/stderr" | tail -n 1 | cut -d, -f3- > "$work/b.csv"
 if cmp -s "$work/a.csv" "$work/b.csv" && grep -q "inside-out" "$work/stderr"; then ok "inside-out flipped with a warning, same results"; else bad "inside-out"; fi
 
+# abrade: bad levels and sizes are refused before any work; nothing is written.
+expect_error "abrade level 0"      "outside \\(0, 100\\)"  abrade "$good" --out "$work/out" --levels 0,5
+expect_error "abrade level 100"    "outside \\(0, 100\\)"  abrade "$good" --out "$work/out" --levels 5,100
+expect_error "abrade unsorted"     "increase strictly"     abrade "$good" --out "$work/out" --levels 10,5
+expect_error "abrade duplicated"   "increase strictly"     abrade "$good" --out "$work/out" --levels 5,5
+expect_error "abrade too small"    "ballast_000.stl: particle too small for the voxel size" abrade "$good" --out "$work/out" --voxel-size 0.01
+expect_error "abrade coarse"       "too coarse for abrasion" abrade "$good" --out "$work/out" --resolution 12
+expect_error "abrade cfl"          "CFL"                   abrade "$good" --out "$work/out" --cfl 2
+expect_error "abrade open"         "open.stl: mesh is open" abrade "$B/open.stl" --out "$work/out"
+# Interrupt mid-run: exit 130, one error line, no output file (not even a staging folder).
+"$bin" abrade "$good" --out "$work/out" --levels 10,20,30 >"$work/stdout" 2>"$work/stderr" &
+pid=$!; sleep 3; kill -INT $pid; wait $pid; rc=$?
+if [ $rc -eq 130 ] && grep -q "interrupted" "$work/stderr" && [ -z "$(ls -A "$work/out")" ]; then ok "abrade interrupted: exit 130, nothing written"
+else bad "abrade interrupt: rc=$rc, $(cat "$work/stderr"), files: $(ls -A "$work/out")"; fi
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

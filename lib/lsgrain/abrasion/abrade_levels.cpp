@@ -59,10 +59,17 @@ std::vector<AbrasionLevel> abradeToLevels(const openvdb::FloatGrid& initial, con
     std::function<bool()> keepGoing;
     if (progress) keepGoing = [&] { return progress(flow); };
     for (double pct : options.levelsPct) {
-        flow.advanceTo(pct / 100.0, options.tolerancePct / 100.0, keepGoing);
-        flow.redistance();  // store a distance field
-        auto g = flow.snapshot();
-        const double loss = 100.0 * (1.0 - massProperties(*g, 1.0, options.flow.epsilonVoxels).volume / V0);
+        // Land, redistance (the stored field is a distance field), re-measure with the Appendix
+        // integral; redistancing moves the volume by ~1e-4, so land again if that left us short.
+        double loss = 0.0;
+        openvdb::FloatGrid::Ptr g;
+        for (int round = 0; round < 4; ++round) {
+            flow.advanceTo(pct / 100.0, options.tolerancePct / 100.0, keepGoing);
+            flow.redistance();
+            g = flow.snapshot();
+            loss = 100.0 * (1.0 - massProperties(*g, 1.0, options.flow.epsilonVoxels).volume / V0);
+            if (loss >= pct - options.tolerancePct) break;
+        }
         out.push_back({pct, loss, flow.time(), flow.steps(),
                        tagged(g, initial, pct, loss, flow.time(), flow.steps(), options.flow.b)});
     }

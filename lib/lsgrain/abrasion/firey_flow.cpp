@@ -66,6 +66,7 @@ struct FireyFlow::Impl {
     std::vector<Neighbours> nbr;
     std::vector<float> speed;   // per leaf, 512 values (m/s), 0 where inactive
     std::vector<float> invGrad; // per leaf, 1/|grad phi| (distance = phi * invGrad, first order)
+    std::vector<float> dtLimit; // per leaf, own stable dt of voxels outside the CFL band (inf inside)
     std::vector<double> sums;   // per leaf weight sums
 
     /// Rebuild everything derived from the band topology (after construction and redistancing).
@@ -76,6 +77,7 @@ struct FireyFlow::Impl {
         nbr.resize(n);
         speed.assign(n * Leaf::SIZE, 0.0f);
         invGrad.assign(n * Leaf::SIZE, 1.0f);
+        dtLimit.assign(n * Leaf::SIZE, std::numeric_limits<float>::infinity());
         sums.assign(n, 0.0);
         const Tree& tree = grid->tree();
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& r) {
@@ -90,9 +92,19 @@ struct FireyFlow::Impl {
                 }
             }
         });
-        // Weight of everything that does not move: tiles and inactive leaf voxels (exactly 0 or 1).
+        // Weight of everything that does not move: inactive leaf voxels and tiles (exactly 0 or 1).
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& r) {
+            for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                double s = 0.0;
+                for (auto it = leaves->leaf(i).cbeginValueOff(); it; ++it) s += weight(*it);
+                sums[i] = s;
+            }
+        });
         double in = 0;
-        for (auto it = tree.cbeginValueOff(); it; ++it) in += weight(*it) * double(it.getVoxelCount());
+        for (double s : sums) in += s;  // fixed order: deterministic
+        auto tile = tree.cbeginValueOff();
+        tile.setMaxDepth(tree.treeDepth() - 2);  // tiles only, not leaf voxels
+        for (; tile; ++tile) in += weight(*tile) * double(tile.getVoxelCount());
         interior = in;
         nActive = tree.activeVoxelCount();
         computeSpeeds();  // fills invGrad for the volume estimate
@@ -132,6 +144,7 @@ struct FireyFlow::Impl {
     {
         const double b = opt.b, beta = opt.plateauVoxels, gamma = opt.cutoffVoxels;
         const double invDx = 1.0 / dx, invDx2 = invDx * invDx;
+        const double cflBand = opt.epsilonVoxels + 1.0;  // the mass integral's support
         return tbb::parallel_reduce(
             tbb::blocked_range<std::size_t>(0, leaves->leafCount()), 0.0,
             [&](const auto& r, double kmax) {
@@ -141,6 +154,7 @@ struct FireyFlow::Impl {
                     const Leaf& leaf = leaves->leaf(i);
                     float* sp = &speed[i * Leaf::SIZE];
                     float* ig = &invGrad[i * Leaf::SIZE];
+                    float* dtl = &dtLimit[i * Leaf::SIZE];
                     for (auto it = leaf.cbeginValueOn(); it; ++it) {
                         const openvdb::Index n = it.pos();
                         const int x = n >> 6, y = (n >> 3) & 7, z = n & 7;
@@ -149,13 +163,17 @@ struct FireyFlow::Impl {
                         ig[n] = c.normGrad > 0.1 ? float(1.0 / c.normGrad) : 1.0f;
                         const double w = cutoff(std::abs(double(*p)) * ig[n], beta, gamma);
                         double v = 0.0;
-                        if (w > 0.0) {
-                            if (c.gauss > 0.0 && c.kappa > 0.0) {  // Eq. 6: convex points only
-                                v = b * c.gauss * invDx2 * w * c.normGrad;
-                                kmax = std::max(kmax, w * c.kappa * invDx);
-                            }
+                        float lim = std::numeric_limits<float>::infinity();
+                        if (w > 0.0 && c.gauss > 0.0 && c.kappa > 0.0) {  // Eq. 6: convex points only
+                            v = b * c.gauss * invDx2 * w * c.normGrad;
+                            const double k = w * c.kappa * invDx;
+                            // The step is set by the surface region; voxels farther out that are
+                            // stiffer (sharp inner offsets, medial axis) take their own stable dt.
+                            if (std::abs(double(*p)) * ig[n] <= cflBand) kmax = std::max(kmax, k);
+                            else lim = float(opt.cfl * dx * dx / (b * k));
                         }
                         sp[n] = float(v);
+                        dtl[n] = lim;
                     }
                 }
                 return kmax;
@@ -172,10 +190,11 @@ struct FireyFlow::Impl {
                 float* phi = leaf.buffer().data();
                 const float* sp = &speed[i * Leaf::SIZE];
                 const float* ig = &invGrad[i * Leaf::SIZE];
+                const float* dtl = &dtLimit[i * Leaf::SIZE];
                 double s = 0.0;
                 for (auto it = leaf.cbeginValueOn(); it; ++it) {
                     const openvdb::Index n = it.pos();
-                    const float v = phi[n] + float(dt) * sp[n];
+                    const float v = phi[n] + std::min(float(dt), dtl[n]) * sp[n];
                     if (write) phi[n] = v;
                     s += weight(double(v) * ig[n]);
                 }
