@@ -25,7 +25,7 @@ openvdb::FloatGrid::Ptr loadParticle(const std::string& path, const ParticleArgs
     if (voxelSize > 0.0) {
         const double n = deq / voxelSize;
         if (n < 20.0)
-            throw Error(path + ": particle too small for the voxel size (D_eq/voxel = " + std::to_string(n) +
+            throw Error(path + ": particle too small for the voxel size (D_eq/voxel = " + num(n) +
                         ", abrasion needs at least 20)");
         o.resolution = int(std::lround(n));
     }

@@ -15,6 +15,9 @@ struct Error : std::runtime_error {
 /// Receives one-line warnings (e.g. "inside-out winding flipped"). Empty = discard.
 using WarningSink = std::function<void(const std::string&)>;
 
+/// A number as a person writes it (shortest of %g style), for messages.
+std::string num(double x);
+
 inline void warn(const WarningSink& sink, const std::string& msg)
 {
     if (sink) sink(msg);

@@ -8,15 +8,6 @@
 
 namespace lsgrain {
 
-namespace {
-std::string num(double x)
-{
-    std::ostringstream s;
-    s << x;
-    return s.str();
-}
-}  // namespace
-
 void validate(const ParticleOptions& o)
 {
     if (!(o.resolution >= 8 && o.resolution <= 1000))

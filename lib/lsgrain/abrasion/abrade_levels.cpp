@@ -13,10 +13,10 @@ void validateLevels(const std::vector<double>& levels)
     if (levels.empty()) throw Error("no mass-loss level given");
     for (std::size_t i = 0; i < levels.size(); ++i) {
         if (!(levels[i] > 0.0 && levels[i] < 100.0))
-            throw Error("mass-loss level " + std::to_string(levels[i]) + " % is outside (0, 100)");
+            throw Error("mass-loss level " + num(levels[i]) + " % is outside (0, 100)");
         if (i > 0 && !(levels[i] > levels[i - 1]))
-            throw Error("mass-loss levels must increase strictly (got " + std::to_string(levels[i - 1]) + " then " +
-                        std::to_string(levels[i]) + ")");
+            throw Error("mass-loss levels must increase strictly (got " + num(levels[i - 1]) + " then " +
+                        num(levels[i]) + ")");
     }
 }
 
