@@ -214,14 +214,14 @@ Mesh cleanMesh(const Mesh& soup, const std::string& name, const CleanOptions& op
             ++report.strayShellsDropped;
         } else {
             throw Error(name + ": mesh holds several separate bodies (a second shell has " +
-                        std::to_string(100.0 * std::abs(vol[s]) / vol[main]) +
+                        num(100.0 * std::abs(vol[s]) / vol[main]) +
                         " % of the main body's volume); give one particle per file");
         }
     }
     if (report.strayShellsDropped > 0)
         warn(warnings, name + ": dropped " + std::to_string(report.strayShellsDropped) +
                            " stray shell(s) outside the main body, each under " +
-                           std::to_string(100.0 * options.strayShellFraction) + " % of its volume");
+                           num(100.0 * options.strayShellFraction) + " % of its volume");
 
     // Compact: kept triangles, referenced vertices only.
     Mesh out;
