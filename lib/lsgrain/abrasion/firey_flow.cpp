@@ -209,6 +209,24 @@ struct FireyFlow::Impl {
     double volumeOf(double bandWeight) const { return (interior + bandWeight) * dx * dx * dx; }
     double volumeNow() const { return volumeOf(band); }
 
+    /// Speeds of the current field and the CFL step (docs/abrasion.md).
+    double stableDt()
+    {
+        const double kmax = computeSpeeds();
+        if (!(kmax > 0.0)) throw Error("no convex point left to abrade");
+        return opt.cfl * dx * dx / (opt.b * kmax);
+    }
+
+    /// phi += dt * speed (speeds from the last computeSpeeds), bookkeeping, periodic redistancing.
+    void commit(double dt)
+    {
+        band = bandSum(dt, true);
+        t += dt;
+        ++nSteps;
+        updates += nActive;
+        if (nSteps % opt.redistanceEvery == 0) track();
+    }
+
     void track()
     {
         openvdb::tools::LevelSetTracker<openvdb::FloatGrid> tracker(*grid);
@@ -239,14 +257,8 @@ FireyFlow::~FireyFlow() = default;
 double FireyFlow::step(double maxDt)
 {
     Impl& m = *m_;
-    const double kmax = m.computeSpeeds();
-    if (!(kmax > 0.0)) throw Error("no convex point left to abrade");
-    const double dt = std::min(maxDt, m.opt.cfl * m.dx * m.dx / (m.opt.b * kmax));
-    m.band = m.bandSum(dt, true);
-    m.t += dt;
-    ++m.nSteps;
-    m.updates += m.nActive;
-    if (m.nSteps % m.opt.redistanceEvery == 0) m.track();
+    const double dt = std::min(maxDt, m.stableDt());
+    m.commit(dt);
     return dt;
 }
 
@@ -254,26 +266,22 @@ void FireyFlow::advanceTo(double fraction, double tolerance, const std::function
 {
     Impl& m = *m_;
     if (!(fraction > 0.0 && fraction < 1.0)) throw Error("mass-loss target must lie in (0, 1)");
+    double rate = 0.0;  // d(loss)/dt of the last step, to see the target coming
     while (massLoss() < fraction - tolerance) {
         if (keepGoing && !keepGoing()) throw Error("interrupted");
-        const double kmax = m.computeSpeeds();
-        if (!(kmax > 0.0)) throw Error("no convex point left to abrade");
-        double dt = m.opt.cfl * m.dx * m.dx / (m.opt.b * kmax);
+        double dt = m.stableDt();
         const double before = massLoss();
-        double bandW = m.bandSum(dt);
-        double after = 1.0 - m.volumeOf(bandW) / m.V0;
-        // Overshoot: shorten the step by secant iteration on the (nearly linear) loss(dt).
-        for (int k = 0; k < 20 && after > fraction + tolerance; ++k) {
-            const double next = dt * (fraction - before) / (after - before);
-            dt = next;
-            bandW = m.bandSum(dt);
-            after = 1.0 - m.volumeOf(bandW) / m.V0;
+        if (rate <= 0.0 || before + 2.0 * rate * dt >= fraction - tolerance) {
+            // Near the target: trial sums without writing, shortening the step by secant
+            // iteration on the (nearly linear) loss(dt) until it lands within the tolerance.
+            double after = 1.0 - m.volumeOf(m.bandSum(dt)) / m.V0;
+            for (int k = 0; k < 20 && after > fraction + tolerance; ++k) {
+                dt *= (fraction - before) / (after - before);
+                after = 1.0 - m.volumeOf(m.bandSum(dt)) / m.V0;
+            }
         }
-        m.band = m.bandSum(dt, true);
-        m.t += dt;
-        ++m.nSteps;
-        m.updates += m.nActive;
-        if (m.nSteps % m.opt.redistanceEvery == 0) m.track();
+        m.commit(dt);
+        rate = (massLoss() - before) / dt;
         if (m.volumeNow() < std::pow(8.0 * m.dx, 3.0))
             throw Error("particle shrank below 8 voxels across before reaching the mass-loss level");
     }
