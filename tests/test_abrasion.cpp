@@ -222,3 +222,19 @@ TEST_CASE("bad abrasion options are refused", "[abrasion]")
     CHECK(lsgrain::levelName(2.5) == "A02.5");
     CHECK(lsgrain::levelName(30) == "A30.0");
 }
+
+TEST_CASE("experimental fixed-band redistancing keeps the sphere's rate", "[abrasion]")
+{
+    const double R0 = 0.03, b = 1.0;
+    auto g = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(float(R0), openvdb::Vec3f(0.0011f, -0.0004f, 0.0007f),
+                                                                      float(2 * R0 / 50), 5.0f);
+    lsgrain::FireyOptions o;
+    o.rebuildEvery = 100;  // our WENO5 redistancing every 10 steps, tracker rebuild every 100
+    lsgrain::FireyFlow flow(*g, o);
+    flow.advanceTo(0.10);
+    const double rate = (flow.initialVolume() - flow.volume()) / flow.time();
+    std::printf("sphere to 10 %% with fixed-band redistancing: rate/(4 pi b) - 1 = %+.3e, |grad| fraction %.3f\n",
+                rate / (4 * M_PI * b) - 1, lsgrain::unitGradientFraction(flow.grid(), 0.1));
+    CHECK(rate == Approx(4 * M_PI * b).epsilon(0.01));
+    CHECK(lsgrain::unitGradientFraction(flow.grid(), 0.1) >= 0.95);
+}

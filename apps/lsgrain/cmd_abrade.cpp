@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <mutex>
 #include <tbb/parallel_for.h>
 
@@ -52,6 +53,9 @@ void addAbradeCommand(CLI::App& app)
     cmd->add_option("--b", args->abrasion.flow.b, "Firey rate constant b, m^3/s (only sets the time scale)")->capture_default_str();
     cmd->add_option("--cfl", args->abrasion.flow.cfl, "time step as a fraction of the stability limit dx^2/(b kappa)")->capture_default_str();
     cmd->add_option("--redistance-every", args->abrasion.flow.redistanceEvery, "steps between redistancing and band rebuilds")->capture_default_str();
+    cmd->add_option("--rebuild-every", args->abrasion.flow.rebuildEvery,
+                    "experimental: our fixed-band redistancing between tracker rebuilds every N steps (0 = off)")
+        ->capture_default_str();
     cmd->add_option("--mesh-format", args->meshFormat, "mesh format per level: stl, obj or ply")
         ->check(CLI::IsMember({"stl", "obj", "ply"}))->capture_default_str();
     cmd->add_option("--voxel-size", args->voxelSize, "voxel size, m, for every particle (instead of --resolution)");
@@ -65,6 +69,11 @@ void addAbradeCommand(CLI::App& app)
             throw Error("resolution " + std::to_string(po.resolution) + " is too coarse for abrasion (need at least 20 voxels per D_eq)");
         if (!(args->voxelSize >= 0.0)) throw Error("--voxel-size must be positive");
         const auto& in = args->inputs;
+        std::map<std::string, std::string> stems;  // outputs are named by stem: they must differ
+        for (const auto& f : in) {
+            auto [it, fresh] = stems.emplace(std::filesystem::path(f).stem().string(), f);
+            if (!fresh) throw Error(f + ": same file stem as " + it->second + " (outputs would collide)");
+        }
         std::vector<std::vector<AbrasionRow>> rows(in.size());
         std::vector<std::string> errors(in.size());
         Progress progress("abrade", in.size());

@@ -83,10 +83,13 @@ void addAbrasionBench(CLI::App& bench)
 {
     auto* ab = bench.add_subcommand("abrade", "FireyFlow on the abrasion benchmark's rounded cube to 30 % (see scripts/bench_abrade.sh)");
     auto out = std::make_shared<std::string>();
-    ab->add_option("--out", *out, "write the level grids (loss_025 ... loss_300) to this .vdb");
-    ab->callback([out] {
+    auto rebuild = std::make_shared<int>(0);
+    ab->add_option("--out", *out, "write the level grids (loss_25 ... loss_300) to this .vdb");
+    ab->add_option("--rebuild-every", *rebuild, "as for abrade (experimental fixed-band redistancing)");
+    ab->callback([out, rebuild] {
         const auto cube = benchCube(5.0);
         AbrasionOptions o;
+        o.flow.rebuildEvery = *rebuild;
         const auto t0 = std::chrono::steady_clock::now();
         std::uint64_t updates = 0;
         const auto levels = abradeToLevels(*cube, o, [&](const FireyFlow& f) {

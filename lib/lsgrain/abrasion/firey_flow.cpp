@@ -4,7 +4,9 @@
 #include "lsgrain/error.h"
 #include "lsgrain/levelset/heaviside.h"
 
+#include <algorithm>
 #include <array>
+#include <map>
 #include <openvdb/tools/LevelSetTracker.h>
 #include <openvdb/tree/LeafManager.h>
 #include <tbb/parallel_for.h>
@@ -36,6 +38,23 @@ const std::array<openvdb::Coord, 18> kOffsets = [] {
     return o;
 }();
 
+/// Jiang-Peng HJ-WENO5 combination of five one-sided differences.
+inline double weno5(double v1, double v2, double v3, double v4, double v5)
+{
+    const double p1 = v1 / 3 - 7 * v2 / 6 + 11 * v3 / 6, p2 = -v2 / 6 + 5 * v3 / 6 + v4 / 3,
+                 p3 = v3 / 3 + 5 * v4 / 6 - v5 / 6;
+    const double s1 = 13.0 / 12 * (v1 - 2 * v2 + v3) * (v1 - 2 * v2 + v3) + 0.25 * (v1 - 4 * v2 + 3 * v3) * (v1 - 4 * v2 + 3 * v3);
+    const double s2 = 13.0 / 12 * (v2 - 2 * v3 + v4) * (v2 - 2 * v3 + v4) + 0.25 * (v2 - v4) * (v2 - v4);
+    const double s3 = 13.0 / 12 * (v3 - 2 * v4 + v5) * (v3 - 2 * v4 + v5) + 0.25 * (3 * v3 - 4 * v4 + v5) * (3 * v3 - 4 * v4 + v5);
+    const double e = 1e-6 * std::max({v1 * v1, v2 * v2, v3 * v3, v4 * v4, v5 * v5}) + 1e-99;
+    const double a1 = 0.1 / ((s1 + e) * (s1 + e)), a2 = 0.6 / ((s2 + e) * (s2 + e)), a3 = 0.3 / ((s3 + e) * (s3 + e));
+    return (a1 * p1 + a2 * p2 + a3 * p3) / (a1 + a2 + a3);
+}
+
+constexpr std::size_t kNone = ~std::size_t(0);
+constexpr int Q = 14;                  // block with 3 layers of face neighbours (WENO5 reach)
+constexpr int QX = Q * Q, QY = Q;
+
 inline double cutoff(double a, double beta, double gamma)
 {
     if (a <= beta) return 1.0;
@@ -51,6 +70,8 @@ void validate(const FireyOptions& o)
     if (!(o.b > 0.0 && std::isfinite(o.b))) throw Error("Firey rate b must be positive");
     if (!(o.cfl > 0.0 && o.cfl <= 0.5)) throw Error("CFL factor must lie in (0, 0.5]");
     if (o.redistanceEvery < 1) throw Error("redistance interval must be at least 1 step");
+    if (o.rebuildEvery < 0 || (o.rebuildEvery > 0 && o.rebuildEvery % o.redistanceEvery != 0))
+        throw Error("band rebuild interval must be 0 or a multiple of the redistance interval");
     if (!(o.plateauVoxels >= o.epsilonVoxels + 1.0 && o.cutoffVoxels > o.plateauVoxels))
         throw Error("speed cutoff must satisfy eps + 1 <= plateau < cutoff (voxels)");
 }
@@ -68,6 +89,8 @@ struct FireyFlow::Impl {
     std::vector<float> invGrad; // per leaf, 1/|grad phi| (distance = phi * invGrad, first order)
     std::vector<float> dtLimit; // per leaf, own stable dt of voxels outside the CFL band (inf inside)
     std::vector<double> sums;   // per leaf weight sums
+    std::vector<std::array<std::size_t, 18>> nbrIndex;  // leaf index of each neighbour, or kNone
+    std::vector<float> work[2];                         // redistancing buffers
 
     /// Rebuild everything derived from the band topology (after construction and redistancing).
     void rebuild()
@@ -75,6 +98,9 @@ struct FireyFlow::Impl {
         leaves = std::make_unique<openvdb::tree::LeafManager<Tree>>(grid->tree());
         const std::size_t n = leaves->leafCount();
         nbr.resize(n);
+        nbrIndex.resize(n);
+        std::map<openvdb::Coord, std::size_t> index;
+        for (std::size_t i = 0; i < n; ++i) index.emplace(leaves->leaf(i).origin(), i);
         speed.assign(n * Leaf::SIZE, 0.0f);
         invGrad.assign(n * Leaf::SIZE, 1.0f);
         dtLimit.assign(n * Leaf::SIZE, std::numeric_limits<float>::infinity());
@@ -88,6 +114,8 @@ struct FireyFlow::Impl {
                     const openvdb::Coord c = o + openvdb::Coord(kOffsets[k].x() * 8, kOffsets[k].y() * 8, kOffsets[k].z() * 8);
                     const Leaf* l = acc.probeConstLeaf(c);
                     nbr[i].data[k] = l ? l->buffer().data() : nullptr;
+                    const auto f = index.find(c);
+                    nbrIndex[i][k] = f != index.end() ? f->second : kNone;
                     nbr[i].value[k] = l ? 0.0f : acc.getValue(c);
                 }
             }
@@ -209,6 +237,97 @@ struct FireyFlow::Impl {
     double volumeOf(double bandWeight) const { return (interior + bandWeight) * dx * dx * dx; }
     double volumeNow() const { return volumeOf(band); }
 
+    /// phi/dx of leaf i and 3 layers of its 6 face neighbours in a 14^3 block (edges unused).
+    void gatherWide(std::size_t i, const std::vector<float>& src, float* blk) const
+    {
+        const float s = float(1.0 / dx);
+        const float* self = &src[i * Leaf::SIZE];
+        for (int x = 0; x < 8; ++x)
+            for (int y = 0; y < 8; ++y)
+                for (int z = 0; z < 8; ++z) blk[(x + 3) * QX + (y + 3) * QY + z + 3] = s * self[(x << 6) | (y << 3) | z];
+        for (int k = 0; k < 18; ++k) {
+            const openvdb::Coord d = kOffsets[k];
+            if (std::abs(d.x()) + std::abs(d.y()) + std::abs(d.z()) != 1) continue;
+            const float* nb = nbr[i].data[k];
+            const std::size_t j = nbrIndex[i][k];
+            const float* data = j != kNone ? &src[j * Leaf::SIZE] : nb;  // work copy if in the band
+            int lo[3], hi[3];
+            for (int a = 0; a < 3; ++a) {
+                lo[a] = d[a] < 0 ? 0 : d[a] > 0 ? 11 : 3;
+                hi[a] = d[a] < 0 ? 2 : d[a] > 0 ? 13 : 10;
+            }
+            for (int x = lo[0]; x <= hi[0]; ++x)
+                for (int y = lo[1]; y <= hi[1]; ++y)
+                    for (int z = lo[2]; z <= hi[2]; ++z) {
+                        float v = nbr[i].value[k];
+                        if (data) v = data[(((x + 5) & 7) << 6) | (((y + 5) & 7) << 3) | ((z + 5) & 7)];
+                        blk[x * QX + y * QY + z] = s * v;
+                    }
+        }
+    }
+
+    /// Our redistancing on the fixed band: interface voxels (a face neighbour of the other sign)
+    /// pinned to phi0/|grad phi0|, the others `iters` Euler steps (0.3 voxel) of
+    /// phi_tau = sign(phi0)(1 - |grad phi|), Godunov upwinding of HJ-WENO5 one-sided differences.
+    void reinitialize(int iters)
+    {
+        const std::size_t n = leaves->leafCount();
+        std::vector<float>& cur = work[0];
+        std::vector<float>& nxt = work[1];
+        cur.resize(n * Leaf::SIZE);
+        nxt.resize(n * Leaf::SIZE);
+        for (std::size_t i = 0; i < n; ++i) std::copy_n(leaves->leaf(i).buffer().data(), Leaf::SIZE, &cur[i * Leaf::SIZE]);
+        const float bg = grid->background();
+        for (int it = 0; it < iters; ++it) {
+            tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& r) {
+                float blk[Q * Q * Q];
+                float blk0[P * P * P];
+                for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                    gatherWide(i, cur, blk);
+                    gather(i, blk0);  // phi0 (the leaf buffers are not touched until the end)
+                    const Leaf& leaf = leaves->leaf(i);
+                    float* out = &nxt[i * Leaf::SIZE];
+                    std::copy_n(&cur[i * Leaf::SIZE], Leaf::SIZE, out);
+                    for (auto v = leaf.cbeginValueOn(); v; ++v) {
+                        const openvdb::Index m = v.pos();
+                        const int x = m >> 6, y = (m >> 3) & 7, z = m & 7;
+                        const float* p0 = blk0 + (x + 1) * SX + (y + 1) * SY + z + 1;
+                        const bool in = p0[0] < 0;
+                        const bool near = (p0[SX] < 0) != in || (p0[-SX] < 0) != in || (p0[SY] < 0) != in ||
+                                          (p0[-SY] < 0) != in || (p0[1] < 0) != in || (p0[-1] < 0) != in;
+                        if (near) {
+                            const double gx = 0.5 * (double(p0[SX]) - p0[-SX]), gy = 0.5 * (double(p0[SY]) - p0[-SY]),
+                                         gz = 0.5 * (double(p0[1]) - p0[-1]);
+                            out[m] = float(dx * p0[0] / std::sqrt(std::max(gx * gx + gy * gy + gz * gz, 1e-4)));
+                            continue;
+                        }
+                        const float* q = blk + (x + 3) * QX + (y + 3) * QY + z + 3;
+                        double g2 = 0.0;
+                        for (int st : {QX, QY, 1}) {
+                            double d[6];  // d[k] = q[k-2] - q[k-3] along the axis, k = 0..5
+                            for (int k = 0; k < 6; ++k) d[k] = double(q[(k - 2) * st]) - q[(k - 3) * st];
+                            const double a = weno5(d[0], d[1], d[2], d[3], d[4]);  // backward
+                            const double b = weno5(d[5], d[4], d[3], d[2], d[1]);  // forward
+                            g2 += in ? std::max(std::min(a, 0.0) * std::min(a, 0.0), std::max(b, 0.0) * std::max(b, 0.0))
+                                     : std::max(std::max(a, 0.0) * std::max(a, 0.0), std::min(b, 0.0) * std::min(b, 0.0));
+                        }
+                        const double sgn = in ? -1.0 : 1.0;
+                        const double val = double(q[0]) - 0.3 * sgn * (std::sqrt(g2) - 1.0);
+                        out[m] = float(std::max(-double(bg), std::min(double(bg), val * dx)));
+                    }
+                }
+            });
+            std::swap(cur, nxt);
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+            Leaf& leaf = leaves->leaf(i);
+            for (auto v = leaf.cbeginValueOn(); v; ++v) leaf.buffer().data()[v.pos()] = cur[i * Leaf::SIZE + v.pos()];
+        }
+        ++nRedist;
+        computeSpeeds();
+        band = bandSum(0.0);
+    }
+
     /// Speeds of the current field and the CFL step (docs/abrasion.md).
     double stableDt()
     {
@@ -224,7 +343,9 @@ struct FireyFlow::Impl {
         t += dt;
         ++nSteps;
         updates += nActive;
-        if (nSteps % opt.redistanceEvery == 0) track();
+        if (nSteps % opt.redistanceEvery != 0) return;
+        if (opt.rebuildEvery > 0 && nSteps % opt.rebuildEvery != 0) reinitialize(3);
+        else track();
     }
 
     void track()

@@ -21,7 +21,11 @@ namespace lsgrain {
 struct FireyOptions {
     double b = 1.0;              ///< Firey rate constant, m^3/s
     double cfl = 0.25;           ///< fraction of the explicit stability limit dx^2/(b kappa)
-    int redistanceEvery = 10;    ///< steps between redistancing + band rebuild
+    int redistanceEvery = 10;    ///< steps between redistancing
+    int rebuildEvery = 0;        ///< steps between band rebuilds (tools::LevelSetTracker::track); 0 = at every
+                                 ///< redistancing (default), else our own fixed-band WENO5 redistancing in
+                                 ///< between: ~1.4x faster on smooth bodies, but it moves sharp edges
+                                 ///< outward (a raw cube edge by 0.46 voxel in 40 steps): experimental
     double plateauVoxels = 3.0;  ///< full speed for |phi| <= this
     double cutoffVoxels = 4.0;   ///< zero speed for |phi| >= this (must be < band half-width)
     double epsilonVoxels = 1.5;  ///< Heaviside half-width of the mass integral

@@ -1,5 +1,6 @@
 #include "lsgrain/io/abrasion_table.h"
 
+#include "lsgrain/io/shape_json.h"
 #include "lsgrain/io/text_file.h"
 
 #include <iomanip>
@@ -32,25 +33,14 @@ void writeAbrasionCsv(const std::string& path, const std::vector<AbrasionRow>& r
 void writeAbrasionJson(const std::string& path, const std::vector<AbrasionRow>& rows)
 {
     nlohmann::json arr = nlohmann::json::array();
-    for (const auto& r : rows) {
-        const auto& s = r.shape.indices;
+    for (const auto& r : rows)
         arr.push_back({{"particle", r.particle},
                        {"level_pct", r.targetPct},
                        {"mass_loss_pct", r.massLossPct},
                        {"flow_time_s", r.time},
                        {"steps", r.steps},
                        {"b_m3_per_s", r.b},
-                       {"volume_m3", r.shape.mass.volume},
-                       {"mass_kg", r.shape.mass.mass},
-                       {"deq_m", s.deq},
-                       {"ellipsoid_axes_m", {{"L", s.L}, {"I", s.I}, {"S", s.S}}},
-                       {"flakiness_F", s.flakiness},
-                       {"elongation_E", s.elongation},
-                       {"zingg", s.zingg},
-                       {"alpha_p_deg", s.alphaPDeg},
-                       {"area_m2", s.area},
-                       {"sphericity", s.sphericity}});
-    }
+                       {"shape", shapeRecordJson(r.shape)}});
     writeTextFile(path, nlohmann::json{{"lsgrain_abrasion", arr}}.dump(2) + "\n");
 }
 
