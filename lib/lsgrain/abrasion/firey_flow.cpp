@@ -21,9 +21,11 @@ using Leaf = Tree::LeafNodeType;
 constexpr int P = 10;                 // padded block edge: 8 + 1 each side
 constexpr int SX = P * P, SY = P;     // strides (z fastest, as in OpenVDB leaves)
 
-/// The 18 face and edge neighbours of a leaf: their data, or the tile value when absent.
+constexpr std::size_t kNone = ~std::size_t(0);
+
+/// The 18 face and edge neighbours of a leaf: their leaf index, or kNone and the tile value there.
 struct Neighbours {
-    std::array<const float*, 18> data;
+    std::array<std::size_t, 18> index;
     std::array<float, 18> value;
 };
 const std::array<openvdb::Coord, 18> kOffsets = [] {
@@ -51,7 +53,6 @@ inline double weno5(double v1, double v2, double v3, double v4, double v5)
     return (a1 * p1 + a2 * p2 + a3 * p3) / (a1 + a2 + a3);
 }
 
-constexpr std::size_t kNone = ~std::size_t(0);
 constexpr int Q = 14;                  // block with 3 layers of face neighbours (WENO5 reach)
 constexpr int QX = Q * Q, QY = Q;
 
@@ -89,8 +90,7 @@ struct FireyFlow::Impl {
     std::vector<float> invGrad; // per leaf, 1/|grad phi| (distance = phi * invGrad, first order)
     std::vector<float> dtLimit; // per leaf, own stable dt of voxels outside the CFL band (inf inside)
     std::vector<double> sums;   // per leaf weight sums
-    std::vector<std::array<std::size_t, 18>> nbrIndex;  // leaf index of each neighbour, or kNone
-    std::vector<float> work[2];                         // redistancing buffers
+    std::vector<float> work[2], pin;  // redistancing buffers; pinned interface values (NaN: free)
 
     /// Rebuild everything derived from the band topology (after construction and redistancing).
     void rebuild()
@@ -98,7 +98,6 @@ struct FireyFlow::Impl {
         leaves = std::make_unique<openvdb::tree::LeafManager<Tree>>(grid->tree());
         const std::size_t n = leaves->leafCount();
         nbr.resize(n);
-        nbrIndex.resize(n);
         std::map<openvdb::Coord, std::size_t> index;
         for (std::size_t i = 0; i < n; ++i) index.emplace(leaves->leaf(i).origin(), i);
         speed.assign(n * Leaf::SIZE, 0.0f);
@@ -112,11 +111,9 @@ struct FireyFlow::Impl {
                 const openvdb::Coord o = leaves->leaf(i).origin();
                 for (int k = 0; k < 18; ++k) {
                     const openvdb::Coord c = o + openvdb::Coord(kOffsets[k].x() * 8, kOffsets[k].y() * 8, kOffsets[k].z() * 8);
-                    const Leaf* l = acc.probeConstLeaf(c);
-                    nbr[i].data[k] = l ? l->buffer().data() : nullptr;
                     const auto f = index.find(c);
-                    nbrIndex[i][k] = f != index.end() ? f->second : kNone;
-                    nbr[i].value[k] = l ? 0.0f : acc.getValue(c);
+                    nbr[i].index[k] = f != index.end() ? f->second : kNone;
+                    nbr[i].value[k] = f != index.end() ? 0.0f : acc.getValue(c);
                 }
             }
         });
@@ -156,7 +153,7 @@ struct FireyFlow::Impl {
                 lo[a] = d[a] < 0 ? 0 : d[a] > 0 ? 9 : 1;
                 hi[a] = d[a] < 0 ? 0 : d[a] > 0 ? 9 : 8;
             }
-            const float* src = nb.data[k];
+            const float* src = nb.index[k] != kNone ? leaves->leaf(nb.index[k]).buffer().data() : nullptr;
             for (int x = lo[0]; x <= hi[0]; ++x)
                 for (int y = lo[1]; y <= hi[1]; ++y)
                     for (int z = lo[2]; z <= hi[2]; ++z) {
@@ -248,9 +245,8 @@ struct FireyFlow::Impl {
         for (int k = 0; k < 18; ++k) {
             const openvdb::Coord d = kOffsets[k];
             if (std::abs(d.x()) + std::abs(d.y()) + std::abs(d.z()) != 1) continue;
-            const float* nb = nbr[i].data[k];
-            const std::size_t j = nbrIndex[i][k];
-            const float* data = j != kNone ? &src[j * Leaf::SIZE] : nb;  // work copy if in the band
+            const std::size_t j = nbr[i].index[k];
+            const float* data = j != kNone ? &src[j * Leaf::SIZE] : nullptr;
             int lo[3], hi[3];
             for (int a = 0; a < 3; ++a) {
                 lo[a] = d[a] < 0 ? 0 : d[a] > 0 ? 11 : 3;
@@ -277,31 +273,44 @@ struct FireyFlow::Impl {
         cur.resize(n * Leaf::SIZE);
         nxt.resize(n * Leaf::SIZE);
         for (std::size_t i = 0; i < n; ++i) std::copy_n(leaves->leaf(i).buffer().data(), Leaf::SIZE, &cur[i * Leaf::SIZE]);
+        // Once: interface voxels of phi0 and their pinned values (NaN for the free voxels).
+        pin.assign(n * Leaf::SIZE, std::numeric_limits<float>::quiet_NaN());
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& r) {
+            float blk0[P * P * P];
+            for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                gather(i, blk0);  // phi0: the leaf buffers are not touched until the end
+                for (auto v = leaves->leaf(i).cbeginValueOn(); v; ++v) {
+                    const openvdb::Index m = v.pos();
+                    const float* p0 = blk0 + ((m >> 6) + 1) * SX + (((m >> 3) & 7) + 1) * SY + (m & 7) + 1;
+                    const bool in = p0[0] < 0;
+                    if ((p0[SX] < 0) == in && (p0[-SX] < 0) == in && (p0[SY] < 0) == in && (p0[-SY] < 0) == in &&
+                        (p0[1] < 0) == in && (p0[-1] < 0) == in)
+                        continue;
+                    const double gx = 0.5 * (double(p0[SX]) - p0[-SX]), gy = 0.5 * (double(p0[SY]) - p0[-SY]),
+                                 gz = 0.5 * (double(p0[1]) - p0[-1]);
+                    pin[i * Leaf::SIZE + m] = float(dx * p0[0] / std::sqrt(std::max(gx * gx + gy * gy + gz * gz, 1e-4)));
+                }
+            }
+        });
         const float bg = grid->background();
         for (int it = 0; it < iters; ++it) {
             tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const auto& r) {
                 float blk[Q * Q * Q];
-                float blk0[P * P * P];
                 for (std::size_t i = r.begin(); i != r.end(); ++i) {
                     gatherWide(i, cur, blk);
-                    gather(i, blk0);  // phi0 (the leaf buffers are not touched until the end)
                     const Leaf& leaf = leaves->leaf(i);
+                    const float* phi0 = leaf.buffer().data();
+                    const float* pinned = &pin[i * Leaf::SIZE];
                     float* out = &nxt[i * Leaf::SIZE];
                     std::copy_n(&cur[i * Leaf::SIZE], Leaf::SIZE, out);
                     for (auto v = leaf.cbeginValueOn(); v; ++v) {
                         const openvdb::Index m = v.pos();
-                        const int x = m >> 6, y = (m >> 3) & 7, z = m & 7;
-                        const float* p0 = blk0 + (x + 1) * SX + (y + 1) * SY + z + 1;
-                        const bool in = p0[0] < 0;
-                        const bool near = (p0[SX] < 0) != in || (p0[-SX] < 0) != in || (p0[SY] < 0) != in ||
-                                          (p0[-SY] < 0) != in || (p0[1] < 0) != in || (p0[-1] < 0) != in;
-                        if (near) {
-                            const double gx = 0.5 * (double(p0[SX]) - p0[-SX]), gy = 0.5 * (double(p0[SY]) - p0[-SY]),
-                                         gz = 0.5 * (double(p0[1]) - p0[-1]);
-                            out[m] = float(dx * p0[0] / std::sqrt(std::max(gx * gx + gy * gy + gz * gz, 1e-4)));
+                        if (!std::isnan(pinned[m])) {
+                            out[m] = pinned[m];
                             continue;
                         }
-                        const float* q = blk + (x + 3) * QX + (y + 3) * QY + z + 3;
+                        const bool in = phi0[m] < 0;
+                        const float* q = blk + ((m >> 6) + 3) * QX + (((m >> 3) & 7) + 3) * QY + (m & 7) + 3;
                         double g2 = 0.0;
                         for (int st : {QX, QY, 1}) {
                             double d[6];  // d[k] = q[k-2] - q[k-3] along the axis, k = 0..5
@@ -311,8 +320,7 @@ struct FireyFlow::Impl {
                             g2 += in ? std::max(std::min(a, 0.0) * std::min(a, 0.0), std::max(b, 0.0) * std::max(b, 0.0))
                                      : std::max(std::max(a, 0.0) * std::max(a, 0.0), std::min(b, 0.0) * std::min(b, 0.0));
                         }
-                        const double sgn = in ? -1.0 : 1.0;
-                        const double val = double(q[0]) - 0.3 * sgn * (std::sqrt(g2) - 1.0);
+                        const double val = double(q[0]) - 0.3 * (in ? -1.0 : 1.0) * (std::sqrt(g2) - 1.0);
                         out[m] = float(std::max(-double(bg), std::min(double(bg), val * dx)));
                     }
                 }
