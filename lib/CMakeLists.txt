@@ -21,6 +21,8 @@ add_library(lsgrain
   lsgrain/particle.cpp
   lsgrain/generate/ballast_generator.cpp
   lsgrain/abrasion/firey_flow.cpp
+  lsgrain/abrasion/leaf_blocks.cpp
+  lsgrain/abrasion/band_redistance.cpp
   lsgrain/abrasion/abrade_levels.cpp
   lsgrain/abrasion/write_abrasion.cpp
   lsgrain/io/abrasion_table.cpp
@@ -33,6 +35,9 @@ target_include_directories(lsgrain PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(lsgrain PUBLIC OpenVDB::openvdb TBB::tbb Eigen3::Eigen PRIVATE assimp::assimp)
 target_compile_options(lsgrain PRIVATE -Wall -Wextra)
+# The flow's speed kernel (abrasion/flow_speed.h) vectorises only without errno and FP-trap
+# semantics; neither changes a computed value.
+set_source_files_properties(lsgrain/abrasion/firey_flow.cpp lsgrain/abrasion/band_redistance.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 # nlohmann-json is header-only (Debian: nlohmann-json3-dev), used privately.
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(lsgrain PRIVATE nlohmann_json::nlohmann_json)

@@ -14,10 +14,12 @@ ref=$(pwd)/../shared/bench/abrasion
 work=$(mktemp -d /tmp/lsgrain-bench-XXXX)
 cp -r "$ref"/. "$work"/
 ( cd "$work" && mkdir -p build && cd build && cmake .. -DCMAKE_BUILD_TYPE=Release >/dev/null && make >/dev/null )
-echo "== lsgrain (2 threads)"
-"$bin" -j 2 bench abrade --out "$work/ours.vdb" | tee "$work/ours.txt"
-echo "== lsgrain, experimental fixed-band redistancing (--rebuild-every 100)"
-"$bin" -j 2 bench abrade --rebuild-every 100 --out "$work/ours_fixed.vdb" | tee "$work/ours_fixed.txt" | grep RESULT
+echo "== lsgrain (2 threads, 3 runs: the median counts)"
+for k in 1 2 3; do "$bin" -j 2 bench abrade --out "$work/ours.vdb" | tee "$work/ours$k.txt" | grep RESULT; done
+grep -h "RESULT lsgrain" "$work"/ours[123].txt | sort -t= -k4 -n | sed -n 2p > "$work/ours.txt"
+echo "median: $(cat "$work/ours.txt")"
+echo "== lsgrain with OpenVDB's LevelSetTracker instead of our redistancing (--openvdb-tracker)"
+"$bin" -j 2 bench abrade --openvdb-tracker --out "$work/ours_tracker.vdb" | tee "$work/ours_tracker.txt" | grep RESULT
 echo "== vdb_ref flow --hw 5 --beta 3 --gamma 4 --track-every 10 (2 threads)"
 "$work/build/vdb_ref" flow --hw 5 --beta 3 --gamma 4 --track-every 10 --threads 2 --out "$work/vdb.vdb" | tee "$work/vdb.txt" | grep RESULT
 echo "== dense_ref.py (numpy, one core)"
@@ -39,11 +41,10 @@ PY
 # vdb_ref names its grids loss_25 ... loss_300 (per mille); ours and the dense ones use the same.
 echo "== shapes: lsgrain vs vdb_ref";   "$bin" bench compare "$work/ours.vdb" "$work/vdb.vdb"
 echo "== shapes: lsgrain vs dense_ref"; "$bin" bench compare "$work/ours.vdb" "$work/dense.vdb"
-echo "== shapes: lsgrain --rebuild-every 100 vs dense_ref"; "$bin" bench compare "$work/ours_fixed.vdb" "$work/dense.vdb"
-fixed=$(sed -n 's/.*wall=\([0-9.]*\)s.*/\1/p' "$work/ours_fixed.txt")
-awk -v o="$fixed" -v v="$(grep RESULT "$work/vdb.txt" | sed -n 's/.*wall_median=\([0-9.]*\)s.*/\1/p')" 'BEGIN { printf "RESULT --rebuild-every 100: %.2f s, ratio vdb_ref/lsgrain %.2fx\n", o, v / o }'
+echo "== shapes: lsgrain vs lsgrain --openvdb-tracker"; "$bin" bench compare "$work/ours.vdb" "$work/ours_tracker.vdb"
+tracker=$(sed -n 's/.*wall=\([0-9.]*\)s.*/\1/p' "$work/ours_tracker.txt")
 ours=$(sed -n 's/.*wall=\([0-9.]*\)s.*/\1/p' "$work/ours.txt")
 vdbw=$(grep RESULT "$work/vdb.txt" | sed -n 's/.*wall_median=\([0-9.]*\)s.*/\1/p')
 dense=$(sed -n 's/.*wall_median=\([0-9.]*\)s.*/\1/p' "$work/dense.txt")
-awk -v o="$ours" -v v="$vdbw" -v d="$dense" 'BEGIN { printf "RESULT wall lsgrain %.2f s, vdb_ref %.2f s, dense %.2f s; ratio vdb_ref/lsgrain %.2fx (target >= 5), dense/lsgrain %.2fx (target >= 30)\n", o, v, d, v / o, d / o }'
+awk -v o="$ours" -v t="$tracker" -v v="$vdbw" -v d="$dense" 'BEGIN { printf "RESULT wall lsgrain %.2f s (with LevelSetTracker %.2f s), vdb_ref %.2f s, dense %.2f s; ratio vdb_ref/lsgrain %.2fx (target >= 5), dense/lsgrain %.2fx (target >= 30)\n", o, t, v, d, v / o, d / o }'
 echo "(work files in $work)"

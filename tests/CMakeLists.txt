@@ -12,6 +12,7 @@ add_executable(lsgrain_tests
   test_generator.cpp
   test_abrasion.cpp
   test_abrasion_scans.cpp
+  test_redistance.cpp
 )
 target_link_libraries(lsgrain_tests PRIVATE lsgrain::lsgrain Catch2::Catch2)
 target_compile_definitions(lsgrain_tests PRIVATE

@@ -170,23 +170,70 @@ TEST_CASE("ellipsoid: F and E rise monotonically towards 1", "[abrasion]")
 TEST_CASE("the shape at a mass loss depends neither on b, the CFL factor nor the redistancing interval", "[abrasion]")
 {
     const auto g = ellipsoid(0.03, 0.02, 0.015);
-    auto shapeAt = [&](double b, double cfl, int every) {
+    auto shapeAt = [&](double b, double cfl, double distance, int every) {
         lsgrain::FireyOptions o;
         o.b = b;
         o.cfl = cfl;
+        o.redistanceVoxels = distance;
         o.redistanceEvery = every;
         lsgrain::FireyFlow f(*g, o);
         f.advanceTo(0.10);
         return f.snapshot();
     };
-    const auto ref = shapeAt(1.0, 0.25, 10);
+    const lsgrain::FireyOptions d;  // defaults
+    const auto ref = shapeAt(1.0, d.cfl, d.redistanceVoxels, d.redistanceEvery);
     const double V = lsgrain::massProperties(*ref, 1.0).volume;
     auto diff = [&](const openvdb::FloatGrid& x) { return lsgrain::symmetricDifferenceVolume(*ref, x) / V; };
-    const double db = diff(*shapeAt(10.0, 0.25, 10)), dc = diff(*shapeAt(1.0, 0.125, 10)), dr = diff(*shapeAt(1.0, 0.25, 5));
-    std::printf("symmetric difference at 10 %%: b x10 %.2e, cfl /2 %.2e, redistance every 5 %.2e (of V)\n", db, dc, dr);
+    const double db = diff(*shapeAt(10.0, d.cfl, d.redistanceVoxels, d.redistanceEvery));
+    const double dc = diff(*shapeAt(1.0, d.cfl / 2, d.redistanceVoxels, d.redistanceEvery));
+    const double dr = diff(*shapeAt(1.0, d.cfl, d.redistanceVoxels / 4, 10));
+    std::printf("symmetric difference at 10 %%: b x10 %.2e, cfl /2 %.2e, redistance 4x as often and every 10 steps %.2e (of V)\n",
+                db, dc, dr);
     CHECK(db < 1e-4);   // dt scales with 1/b: the same steps up to rounding
     CHECK(dc < 5e-3);   // the benchmark's agreement limit (0.5 %)
     CHECK(dr < 5e-3);
+}
+
+TEST_CASE("speed extension keeps a distance field between redistancings", "[abrasion]")
+{
+    // Offsets of a sphere move at b/(R+d)^2 with their own curvature, at b/R^2 with the foot
+    // point's (extendSpeed): only the latter keeps |grad phi| = 1 (docs/abrasion.md).
+    const double R0 = 0.03;
+    auto g = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(float(R0), openvdb::Vec3f(0.0011f, -0.0004f, 0.0007f),
+                                                                      float(2 * R0 / 50), 5.0f);
+    auto gradientError = [&](bool extend) {
+        lsgrain::FireyOptions o;
+        o.extendSpeed = extend;
+        o.redistanceVoxels = 0.5;
+        o.redistanceEvery = 100000;  // never within the run below
+        o.cfl = 0.5;
+        lsgrain::FireyFlow f(*g, o);
+        for (int i = 0; i < 40; ++i) f.step();  // the surface moves ~0.4 voxel
+        REQUIRE(f.redistancings() == 0);
+        // mean | |grad phi| - 1 | where central differences stay on the plateau (|phi| <= 2 voxels)
+        const double dx = g->voxelSize()[0];
+        auto acc = f.grid().getConstAccessor();
+        double sum = 0;
+        int n = 0;
+        for (auto it = f.grid().cbeginValueOn(); it; ++it) {
+            if (std::abs(*it) > 2 * dx) continue;
+            const openvdb::Coord c = it.getCoord();
+            double g2 = 0;
+            for (int a = 0; a < 3; ++a) {
+                openvdb::Coord e(0, 0, 0);
+                e[a] = 1;
+                const double d = (acc.getValue(c + e) - acc.getValue(c - e)) / (2 * dx);
+                g2 += d * d;
+            }
+            sum += std::abs(std::sqrt(g2) - 1.0);
+            ++n;
+        }
+        return sum / n;
+    };
+    const double with = gradientError(true), without = gradientError(false);
+    std::printf("sphere, 40 steps without redistancing: mean ||grad phi| - 1| %.2e with speed extension, %.2e without\n",
+                with, without);
+    CHECK(with < 0.5 * without);  // the extension removes the offset-speed drift
 }
 
 TEST_CASE("abrasion is bit-identical for 1 and 2 threads", "[abrasion]")
@@ -221,20 +268,4 @@ TEST_CASE("bad abrasion options are refused", "[abrasion]")
     CHECK_THROWS_WITH(lsgrain::validate(o), Catch::Contains("b must be positive"));
     CHECK(lsgrain::levelName(2.5) == "A02.5");
     CHECK(lsgrain::levelName(30) == "A30.0");
-}
-
-TEST_CASE("experimental fixed-band redistancing keeps the sphere's rate", "[abrasion]")
-{
-    const double R0 = 0.03, b = 1.0;
-    auto g = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(float(R0), openvdb::Vec3f(0.0011f, -0.0004f, 0.0007f),
-                                                                      float(2 * R0 / 50), 5.0f);
-    lsgrain::FireyOptions o;
-    o.rebuildEvery = 100;  // our WENO5 redistancing every 10 steps, tracker rebuild every 100
-    lsgrain::FireyFlow flow(*g, o);
-    flow.advanceTo(0.10);
-    const double rate = (flow.initialVolume() - flow.volume()) / flow.time();
-    std::printf("sphere to 10 %% with fixed-band redistancing: rate/(4 pi b) - 1 = %+.3e, |grad| fraction %.3f\n",
-                rate / (4 * M_PI * b) - 1, lsgrain::unitGradientFraction(flow.grid(), 0.1));
-    CHECK(rate == Approx(4 * M_PI * b).epsilon(0.01));
-    CHECK(lsgrain::unitGradientFraction(flow.grid(), 0.1) >= 0.95);
 }

@@ -51,11 +51,10 @@ void addAbradeCommand(CLI::App& app)
     cmd->add_option("--levels", args->abrasion.levelsPct, "mass-loss levels, % (comma-separated, increasing)")
         ->delimiter(',')->capture_default_str();
     cmd->add_option("--b", args->abrasion.flow.b, "Firey rate constant b, m^3/s (only sets the time scale)")->capture_default_str();
-    cmd->add_option("--cfl", args->abrasion.flow.cfl, "time step as a fraction of the stability limit dx^2/(b kappa)")->capture_default_str();
-    cmd->add_option("--redistance-every", args->abrasion.flow.redistanceEvery, "steps between redistancing and band rebuilds")->capture_default_str();
-    cmd->add_option("--rebuild-every", args->abrasion.flow.rebuildEvery,
-                    "experimental: our fixed-band redistancing between tracker rebuilds every N steps (0 = off)")
-        ->capture_default_str();
+    cmd->add_option("--cfl", args->abrasion.flow.cfl, "time step as a fraction of dx^2/(b kappa) (stability limit 0.5)")->capture_default_str();
+    cmd->add_option("--redistance-every", args->abrasion.flow.redistanceEvery, "at most this many steps between redistancings (band rebuilds)")->capture_default_str();
+    cmd->add_option("--redistance-voxels", args->abrasion.flow.redistanceVoxels,
+                    "redistance once the surface has moved this far somewhere, voxels")->capture_default_str();
     cmd->add_option("--mesh-format", args->meshFormat, "mesh format per level: stl, obj or ply")
         ->check(CLI::IsMember({"stl", "obj", "ply"}))->capture_default_str();
     cmd->add_option("--voxel-size", args->voxelSize, "voxel size, m, for every particle (instead of --resolution)");

@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <openvdb/tools/LevelSetSphere.h>
 #include <openvdb/tools/SignedFloodFill.h>
 #include <tbb/global_control.h>
 
@@ -83,22 +84,39 @@ void addAbrasionBench(CLI::App& bench)
 {
     auto* ab = bench.add_subcommand("abrade", "FireyFlow on the abrasion benchmark's rounded cube to 30 % (see scripts/bench_abrade.sh)");
     auto out = std::make_shared<std::string>();
-    auto rebuild = std::make_shared<int>(0);
     ab->add_option("--out", *out, "write the level grids (loss_25 ... loss_300) to this .vdb");
-    ab->add_option("--rebuild-every", *rebuild, "as for abrade (experimental fixed-band redistancing)");
-    ab->callback([out, rebuild] {
-        const auto cube = benchCube(5.0);
+    auto flow = std::make_shared<FireyOptions>();
+    ab->add_option("--redistance-every", flow->redistanceEvery, "at most this many steps between redistancing")->capture_default_str();
+    ab->add_option("--redistance-voxels", flow->redistanceVoxels, "redistance once the surface moved this far, voxels")->capture_default_str();
+    ab->add_option("--cfl", flow->cfl, "fraction of the stability limit dx^2/(b kappa)")->capture_default_str();
+    ab->add_option("--plateau", flow->plateauVoxels, "full speed for |phi| up to this, voxels")->capture_default_str();
+    ab->add_option("--cutoff", flow->cutoffVoxels, "no speed from this |phi| on, voxels")->capture_default_str();
+    ab->add_flag("--openvdb-tracker", flow->openVdbTracker, "redistance with tools::LevelSetTracker (slower; same algorithm)");
+    ab->add_flag("!--no-extend-speed", flow->extendSpeed, "speed from each voxel's own curvature, not the surface's");
+    auto shape = std::make_shared<std::string>("cube");
+    ab->add_option("--shape", *shape, "cube (the baselines' rounded cube) or sphere (D = 1 m, dx = 0.02 m)")
+        ->check(CLI::IsMember({"cube", "sphere"}))->capture_default_str();
+    ab->callback([out, flow, shape] {
+        const auto cube = *shape == "cube" ? benchCube(5.0)
+                                           : openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(0.5f, openvdb::Vec3f(0.0f), 0.02f, 5.0f);
         AbrasionOptions o;
-        o.flow.rebuildEvery = *rebuild;
+        o.flow = *flow;
         const auto t0 = std::chrono::steady_clock::now();
         std::uint64_t updates = 0;
+        std::int64_t redist = 0;
         const auto levels = abradeToLevels(*cube, o, [&](const FireyFlow& f) {
             updates = f.voxelUpdates();
+            redist = f.redistancings();
             return true;
         });
         const double wall = seconds(t0);
-        std::printf("RESULT lsgrain steps=%lld wall=%.3fs voxel_updates=%.4g updates_per_s=%.4e threads=%d\n",
-                    (long long)levels.back().steps, wall, double(updates), updates / wall,
+        // Gauss-Bonnet: a convex body loses volume at 4 pi b, so 30 % takes 0.3 V0 / (4 pi b).
+        const double V0 = massProperties(*cube, 1.0).volume;
+        const double lossEnd = levels.back().massLossPct / 100.0;
+        std::printf("RESULT gauss_bonnet rate_error=%+.3f %%\n",
+                    100.0 * (lossEnd * V0 / levels.back().time / (4.0 * M_PI * o.flow.b) - 1.0));
+        std::printf("RESULT lsgrain steps=%lld redistancings=%lld wall=%.3fs voxel_updates=%.4g updates_per_s=%.4e threads=%d\n",
+                    (long long)levels.back().steps, (long long)redist, wall, double(updates), updates / wall,
                     int(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
         openvdb::GridPtrVec grids;
         for (std::size_t k = 1; k < levels.size(); ++k) {

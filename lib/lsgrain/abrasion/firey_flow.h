@@ -1,14 +1,15 @@
 // FireyFlow: Firey's abrasion law (section 3.1) as Gaussian-curvature flow of a narrow-band
 // level set, phi_t = b K^ |grad phi| (Eq. 3 in geometric form), K^ = K where K > 0 and H > 0,
 // else 0 (Eq. 4-6): only convex points abrade. Explicit Euler; every step
-// dt = cfl dx^2 / (b max(w kappa)), kappa = k1 + k2 over the moving voxels (docs/abrasion.md).
-// Only active voxels move, with a smooth speed cutoff w(|phi|): 1 up to `plateauVoxels`, 0 from
-// `cutoffVoxels` (the medial axis inside would otherwise force tiny steps). TBB over leaf nodes,
-// double-buffered (speeds from the whole field first, then the update), redistancing and band
-// rebuild (tools::LevelSetTracker) every `redistanceEvery` steps. Volume (hence mass loss) is the
-// Appendix integral (levelset/grid_mass.h), kept up to date in the update pass.
-// Units: b in m^3/s (arbitrary: only shape against mass loss matters), time in s, lengths in m.
-// Deterministic: results do not depend on the thread count.
+// dt = cfl dx^2 / (b max(w kappa)), kappa = k1 + k2 near the surface (docs/abrasion.md).
+// Every active voxel moves with the curvature of the zero surface at the foot of its normal
+// (speed extension: offsets keep their spacing), scaled by a smooth cutoff w(|phi|): 1 up to
+// `plateauVoxels`, 0 from `cutoffVoxels`. TBB over leaf nodes, double-buffered (speeds from the
+// whole field first, then the update); redistancing and band rebuild (redistanceBand) at least
+// every `redistanceEvery` steps and whenever the surface moved `redistanceVoxels` somewhere.
+// Volume (hence mass loss) is the Appendix integral (levelset/grid_mass.h), kept up to date in
+// the update pass. Units: b in m^3/s (arbitrary: only shape against mass loss matters), time in
+// s, lengths in m. Deterministic: results do not depend on the thread count.
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -20,15 +21,14 @@ namespace lsgrain {
 
 struct FireyOptions {
     double b = 1.0;              ///< Firey rate constant, m^3/s
-    double cfl = 0.25;           ///< fraction of the explicit stability limit dx^2/(b kappa)
-    int redistanceEvery = 10;    ///< steps between redistancing
-    int rebuildEvery = 0;        ///< steps between band rebuilds (tools::LevelSetTracker::track); 0 = at every
-                                 ///< redistancing (default), else our own fixed-band WENO5 redistancing in
-                                 ///< between: ~1.4x faster on smooth bodies, but it moves sharp edges
-                                 ///< outward (a raw cube edge by 0.46 voxel in 40 steps): experimental
-    double plateauVoxels = 3.0;  ///< full speed for |phi| <= this
-    double cutoffVoxels = 4.0;   ///< zero speed for |phi| >= this (must be < band half-width)
+    double cfl = 0.4;            ///< fraction of dx^2/(b kappa); the linear stability limit is 0.5
+    double redistanceVoxels = 0.5;  ///< redistance once the surface has moved this far (voxels) somewhere
+    int redistanceEvery = 15;    ///< and at least every this many steps (docs/abrasion.md)
+    double plateauVoxels = 4.0;  ///< full speed for |phi| <= this
+    double cutoffVoxels = 5.0;   ///< zero speed for |phi| >= this (at most the band half-width)
     double epsilonVoxels = 1.5;  ///< Heaviside half-width of the mass integral
+    bool openVdbTracker = false; ///< redistance with tools::LevelSetTracker::track() (same scheme, ~3x slower)
+    bool extendSpeed = true;     ///< speed of each voxel from the zero surface's curvature at the foot of its normal
 };
 
 /// Throws lsgrain::Error naming the bad option.
