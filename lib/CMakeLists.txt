@@ -27,6 +27,9 @@ add_library(lsgrain
   lsgrain/abrasion/write_abrasion.cpp
   lsgrain/io/abrasion_table.cpp
   lsgrain/io/text_file.cpp
+  lsgrain/io/ply_scalars.cpp
+  lsgrain/asperity/point_grid.cpp
+  lsgrain/asperity/apss_curvature.cpp
 )
 add_library(lsgrain::lsgrain ALIAS lsgrain)
 target_include_directories(lsgrain PUBLIC

@@ -5,7 +5,8 @@ set -euo pipefail
 pkgs=(cmake make g++ pkg-config
       libopenvdb-dev libtbb-dev libeigen3-dev libassimp-dev libboost-iostreams-dev libimath-dev
       libcli11-dev nlohmann-json3-dev catch2
-      python3 libopenvdb-tools python3-openvdb)
+      python3 python3-numpy python3-matplotlib libopenvdb-tools python3-openvdb
+      meshlab xvfb xauth)  # the last three: the MeshLab APSS comparison (tests/cli/meshlab_apss.sh)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -13,6 +13,7 @@ add_executable(lsgrain_tests
   test_abrasion.cpp
   test_abrasion_scans.cpp
   test_redistance.cpp
+  test_apss.cpp
 )
 target_link_libraries(lsgrain_tests PRIVATE lsgrain::lsgrain Catch2::Catch2)
 target_compile_definitions(lsgrain_tests PRIVATE
@@ -27,7 +28,9 @@ add_test(NAME cli.errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors.sh 
          ${CMAKE_CURRENT_BINARY_DIR}/cli_errors)
 add_test(NAME cli.vdb_readers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/vdb_readers.sh $<TARGET_FILE:lsgrain_cli>
          ${CMAKE_CURRENT_BINARY_DIR}/cli_vdb)
-set_tests_properties(cli.errors cli.vdb_readers PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
+add_test(NAME cli.meshlab_apss COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/meshlab_apss.sh $<TARGET_FILE:lsgrain_cli>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.errors cli.vdb_readers cli.meshlab_apss PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 
 # find_package(lsgrain) from a user's project: install to a scratch prefix, build a consumer.
 add_test(NAME install.consumer COMMAND ${CMAKE_COMMAND}

@@ -178,7 +178,7 @@ void addBenchCommand(CLI::App& app)
             const ShapeRecord r = measureLevelSet(*grid, opts.density, opts.epsilonVoxels);
             const double tMeas = seconds(t0);
             t0 = std::chrono::steady_clock::now();
-            const double vSparse = massProperties(*grid, opts.density, opts.epsilonVoxels).volume;
+            (void)massProperties(*grid, opts.density, opts.epsilonVoxels);  // timed: the sparse mass sum
             const double tMass = seconds(t0);
             t0 = std::chrono::steady_clock::now();
             const double vDense = denseVolume(*grid, opts.epsilonVoxels * grid->voxelSize()[0]);

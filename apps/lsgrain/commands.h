@@ -10,5 +10,6 @@ void addVdb2MeshCommand(CLI::App& app);
 void addGenerateCommand(CLI::App& app);
 void addBenchCommand(CLI::App& app);
 void addAbradeCommand(CLI::App& app);
+void addAsperityCommand(CLI::App& app);
 
 }  // namespace lsgrain::cli

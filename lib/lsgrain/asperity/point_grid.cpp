@@ -1,0 +1,47 @@
+#include "lsgrain/asperity/point_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace lsgrain {
+
+PointGrid::PointGrid(const std::vector<Eigen::Vector3d>& points, double cell) : points_(points), cell_(cell)
+{
+    std::vector<std::int64_t> keys(points.size());
+    for (std::size_t n = 0; n < points.size(); ++n) {
+        const Eigen::Vector3i c = cellOf(points[n].array());
+        keys[n] = key(c.x(), c.y(), c.z());
+    }
+    order_.resize(points.size());
+    std::iota(order_.begin(), order_.end(), 0);
+    std::stable_sort(order_.begin(), order_.end(), [&](int a, int b) { return keys[a] < keys[b]; });
+    for (std::uint32_t n = 0; n < order_.size();) {
+        std::uint32_t m = n;
+        while (m < order_.size() && keys[order_[m]] == keys[order_[n]]) ++m;
+        cells_.emplace(keys[order_[n]], std::make_pair(n, m));
+        n = m;
+    }
+}
+
+Eigen::Vector3i PointGrid::cellOf(const Eigen::Array3d& x) const
+{
+    return Eigen::Vector3i(int(std::floor(x.x() / cell_)), int(std::floor(x.y() / cell_)), int(std::floor(x.z() / cell_)));
+}
+
+double PointGrid::kthSquaredDistance(const Eigen::Vector3d& x, int k) const
+{
+    std::vector<double> d2;
+    for (double r = cell_;; r *= 2) {
+        d2.clear();
+        forEachWithin(x, r, [&](int, double d) { d2.push_back(d); });
+        if (int(d2.size()) >= k || int(d2.size()) == int(points_.size())) {
+            if (d2.empty()) return 0.0;
+            const int m = std::min<int>(k, int(d2.size())) - 1;
+            std::nth_element(d2.begin(), d2.begin() + m, d2.end());
+            return d2[m];
+        }
+    }
+}
+
+}  // namespace lsgrain
