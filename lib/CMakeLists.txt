@@ -30,6 +30,9 @@ add_library(lsgrain
   lsgrain/io/ply_scalars.cpp
   lsgrain/asperity/point_grid.cpp
   lsgrain/asperity/apss_curvature.cpp
+  lsgrain/study/shape_study.cpp
+  lsgrain/study/study_outputs.cpp
+  lsgrain/study/grading.cpp
 )
 add_library(lsgrain::lsgrain ALIAS lsgrain)
 target_include_directories(lsgrain PUBLIC

@@ -11,5 +11,6 @@ void addGenerateCommand(CLI::App& app);
 void addBenchCommand(CLI::App& app);
 void addAbradeCommand(CLI::App& app);
 void addAsperityCommand(CLI::App& app);
+void addStudyCommand(CLI::App& app);
 
 }  // namespace lsgrain::cli

@@ -32,6 +32,7 @@ int main(int argc, char** argv)
     lsgrain::cli::addBenchCommand(app);
     lsgrain::cli::addAbradeCommand(app);
     lsgrain::cli::addAsperityCommand(app);
+    lsgrain::cli::addStudyCommand(app);
     lsgrain::cli::installInterruptHandler();
     try {
         app.parse(argc, argv);

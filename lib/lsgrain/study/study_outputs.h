@@ -1,0 +1,20 @@
+// writeStudyOutputs: the tables of a shape study (lsgrain study shapes), all staged in a hidden
+// folder and renamed into `dir` together (no partial output):
+//   study.csv / study.json   one row per particle and level: D_eq, F, E, alpha_p, sphericity,
+//                            volume, area, r_a percentiles, concave fraction (units in the names)
+//   ra_histograms.csv        fraction of convex vertices per r_a bin, per particle and level
+//   psd.csv                  particle size distribution by D_eq (cumulative % passing by volume)
+//   meshes/STEM_A30.0.ply    each level's surface with vertex properties curvature (1/m), r_a (m)
+//   settings.json            the run's options (read by the plotting script for the report)
+#pragma once
+#include "lsgrain/study/shape_study.h"
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace lsgrain {
+
+void writeStudyOutputs(const std::string& dir, const std::vector<ParticleStudy>& studies, const nlohmann::json& settings);
+
+}  // namespace lsgrain
