@@ -14,6 +14,7 @@ add_executable(lsgrain_tests
   test_abrasion_scans.cpp
   test_redistance.cpp
   test_apss.cpp
+  test_study.cpp
 )
 target_link_libraries(lsgrain_tests PRIVATE lsgrain::lsgrain Catch2::Catch2)
 target_compile_definitions(lsgrain_tests PRIVATE
@@ -30,7 +31,9 @@ add_test(NAME cli.vdb_readers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/vdb_r
          ${CMAKE_CURRENT_BINARY_DIR}/cli_vdb)
 add_test(NAME cli.meshlab_apss COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/meshlab_apss.sh $<TARGET_FILE:lsgrain_cli>
          ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.errors cli.vdb_readers cli.meshlab_apss PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
+add_test(NAME cli.study COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/study.sh $<TARGET_FILE:lsgrain_cli>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_study)
+set_tests_properties(cli.errors cli.vdb_readers cli.meshlab_apss cli.study PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 
 # find_package(lsgrain) from a user's project: install to a scratch prefix, build a consumer.
 add_test(NAME install.consumer COMMAND ${CMAKE_COMMAND}

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <openvdb/tools/Composite.h>
 #include <openvdb/tools/LevelSetSphere.h>
+#include <tbb/global_control.h>
 
 namespace {
 
@@ -93,4 +94,16 @@ TEST_CASE("APSS: bad options are refused", "[asperity]")
     o.filterScale = 0.5;
     CHECK_THROWS_WITH(lsgrain::validate(o), Catch::Contains("filter scale"));
     CHECK_THROWS_WITH(lsgrain::curvatureKind("median"), Catch::Contains("unknown curvature"));
+}
+
+TEST_CASE("APSS: the same curvatures for 1 and 2 threads", "[asperity]")
+{
+    const lsgrain::Mesh m = test::scaled(test::icosphere(4), Eigen::Vector3d(0.04, 0.025, 0.02));
+    auto run = [&](int threads) {
+        tbb::global_control c(tbb::global_control::max_allowed_parallelism, threads);
+        return lsgrain::apssCurvatures(m);
+    };
+    const auto a = run(1), b = run(2);
+    CHECK(a.k1 == b.k1);  // bit-identical: every vertex is computed alone, sums in a fixed order
+    CHECK(a.k2 == b.k2);
 }

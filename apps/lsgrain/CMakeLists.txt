@@ -7,6 +7,7 @@ add_executable(lsgrain_cli
   cmd_vdb2mesh.cpp
   cmd_generate.cpp
   cmd_bench.cpp
+  cmd_bench_asperity.cpp
   cmd_abrade.cpp
   cmd_asperity.cpp
   cmd_study.cpp

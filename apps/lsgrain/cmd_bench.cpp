@@ -160,6 +160,7 @@ void addBenchCommand(CLI::App& app)
     cmd->add_option("--bench-threads", args->threads, "threads for the timing (default 1 = one core)")->capture_default_str();
     args->particle.add(*cmd);
     addAbrasionBench(*bench);
+    addAsperityBench(*bench);
     cmd->callback([args] {
         tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::max(1, args->threads));
         const ParticleOptions opts = args->particle.particle;

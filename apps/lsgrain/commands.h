@@ -12,5 +12,6 @@ void addBenchCommand(CLI::App& app);
 void addAbradeCommand(CLI::App& app);
 void addAsperityCommand(CLI::App& app);
 void addStudyCommand(CLI::App& app);
+void addAsperityBench(CLI::App& bench);  ///< bench asperity (cmd_bench_asperity.cpp)
 
 }  // namespace lsgrain::cli

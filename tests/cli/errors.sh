@@ -77,8 +77,8 @@ expect_error "abrade coarse"       "too coarse for abrasion" abrade "$good" --ou
 expect_error "abrade cfl"          "CFL"                   abrade "$good" --out "$work/out" --cfl 2
 expect_error "abrade open"         "open.stl: mesh is open" abrade "$B/open.stl" --out "$work/out"
 # Interrupt mid-run: exit 130, one error line, no output file (not even a staging folder).
-"$bin" abrade "$good" --out "$work/out" --levels 10,20,30 >"$work/stdout" 2>"$work/stderr" &
-pid=$!; sleep 3; kill -INT $pid; wait $pid; rc=$?
+"$bin" abrade "$good" --out "$work/out" --levels 10,20,30 --resolution 150 >"$work/stdout" 2>"$work/stderr" &  # ~1 min of work
+pid=$!; sleep 2; kill -INT $pid; wait $pid; rc=$?
 if [ $rc -eq 130 ] && grep -q "interrupted" "$work/stderr" && [ -z "$(ls -A "$work/out")" ]; then ok "abrade interrupted: exit 130, nothing written"
 else bad "abrade interrupt: rc=$rc, $(cat "$work/stderr"), files: $(ls -A "$work/out")"; fi
 

@@ -11,19 +11,7 @@ command -v meshlabserver >/dev/null || { echo "SKIP: meshlabserver not installed
 command -v xvfb-run >/dev/null || { echo "SKIP: xvfb-run not installed (apt-get install xvfb)"; exit 77; }
 [ -d "$scans" ] || { echo "SKIP: $scans absent"; exit 77; }
 work=$(mktemp -d /tmp/lsgrain-meshlab-XXXX); trap 'rm -rf "$work"' EXIT
-cat > "$work/apss.mlx" <<'MLX'
-<!DOCTYPE FilterScript>
-<FilterScript>
- <filter name="Colorize curvature (APSS)">
-  <Param type="RichFloat" value="10" name="FilterScale"/>
-  <Param type="RichFloat" value="0.0001" name="ProjectionAccuracy"/>
-  <Param type="RichInt" value="15" name="MaxProjectionIters"/>
-  <Param type="RichFloat" value="1" name="SphericalParameter"/>
-  <Param type="RichEnum" value="0" name="CurvatureType" enum_val0="Mean" enum_val1="Gauss" enum_val2="K1" enum_val3="K2" enum_val4="ApproxMean" enum_cardinality="5"/>
-  <Param type="RichBool" value="false" name="SelectionOnly"/>
- </filter>
-</FilterScript>
-MLX
+"$bin" bench asperity --print-mlx > "$work/apss.mlx"  # the same parameters as ours
 files=("$@"); [ ${#files[@]} -gt 0 ] || files=("$scans"/*.stl)
 for f in "${files[@]}"; do
   s=$(basename "$f" .stl)

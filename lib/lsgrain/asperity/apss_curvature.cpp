@@ -1,5 +1,6 @@
 #include "lsgrain/asperity/apss_curvature.h"
 
+#include "lsgrain/asperity/jet.h"
 #include "lsgrain/asperity/point_grid.h"
 #include "lsgrain/error.h"
 
@@ -55,28 +56,61 @@ public:
         meanR_ = 0;
         for (double r : r_) rMax_ = std::max(rMax_, r), meanR_ += r;
         meanR_ /= double(std::max<std::size_t>(r_.size(), 1));
-        grid_ = std::make_unique<PointGrid>(p_, o_.filterScale * rMax_);
+        h2_.resize(r_.size());
+        for (std::size_t i = 0; i < r_.size(); ++i) h2_[i] = std::pow(o_.filterScale * r_[i], 2);
+        grid_ = std::make_unique<PointGrid>(p_, 0.5 * o_.filterScale * rMax_);  // half the reach: fewer far candidates
     }
 
     double meanRadius() const { return meanR_; }
 
+    /// A sample near a vertex: position relative to the vertex, normal, squared support radius.
+    struct Sample {
+        Vec q, n;
+        double h2;
+    };
+    /// Candidates for every fit near vertex x: all samples within reach() + margin() of it.
+    double reach() const { return o_.filterScale * rMax_; }
+    double margin() const { return 0.05 * reach(); }  // projection moves a vertex ~0.1 spacing; reach ~10
+    void candidates(const Vec& x, std::vector<Sample>& out) const
+    {
+        out.clear();
+        grid_->forEachWithin(x, reach() + margin(), [&](int i, double) {
+            out.push_back({p_[i] - x, n_[i], h2_[i]});
+        });
+    }
+
+    /// f(q, n, h2) with q = sample - origin for the samples whose support holds y: from `cand`
+    /// (gathered about `centre`) while y is within the margin of it, else from the grid.
+    template<typename F>
+    void forEachNear(const Vec& y, const Vec& origin, const std::vector<Sample>* cand, const Vec& centre, F&& f) const
+    {
+        if (!cand || (y - centre).norm() > margin()) {
+            grid_->forEachWithin(y, reach(), [&](int i, double d2) {
+                if (d2 < h2_[i]) f(Vec(p_[i] - origin), n_[i], h2_[i], d2);
+            });
+            return;
+        }
+        const Vec shift = centre - origin, yc = y - centre;
+        for (const Sample& s : *cand) {
+            const double d2 = (s.q - yc).squaredNorm();
+            if (d2 < s.h2) f(Vec(s.q + shift), s.n, s.h2, d2);
+        }
+    }
+
     /// Sphere fitted at x, in coordinates relative to `origin` (the fit is translation invariant;
     /// local coordinates keep the finite differences below free of cancellation).
-    Sphere fit(const Vec& x, const Vec& origin) const
+    Sphere fit(const Vec& x, const Vec& origin, const std::vector<Sample>* cand = nullptr, const Vec& centre = Vec::Zero()) const
     {
         double sw = 0, spn = 0, spp = 0;
         Vec sp = Vec::Zero(), sn = Vec::Zero();
-        grid_->forEachWithin(x, o_.filterScale * rMax_, [&](int i, double d2) {
-            const double h = o_.filterScale * r_[i];
-            if (d2 >= h * h) return;
-            double w = 1.0 - d2 / (h * h);
+        forEachNear(x, origin, cand, centre, [&](const Vec& q, const Vec& n, double h2, double d2) {
+            double w = 1.0 - d2 / h2;
             w = w * w;
             w = w * w;
-            const Vec q = p_[i] - origin;
             sw += w;
             sp += w * q;
-            sn += w * n_[i];
-            spn += w * n_[i].dot(q);
+            sn += w * n;
+            spn += w * n.dot(q);
             spp += w * q.squaredNorm();
         });
         Sphere s;
@@ -93,12 +127,12 @@ public:
     double potential(const Vec& y, const Vec& origin) const { return fit(y, origin).at(y - origin); }
 
     /// Projection of vertex x onto the APSS surface (MeshLab's iteration); false if it left the domain.
-    bool project(const Vec& x, Vec& out) const
+    bool project(const Vec& x, Vec& out, const std::vector<Sample>* cand = nullptr) const
     {
         Vec pos = x;
         const double eps2 = std::pow(meanR_ * o_.projectionAccuracy, 2);
         for (int it = 0; it < o_.maxIterations; ++it) {
-            const Sphere s = fit(pos, x);  // coordinates relative to x
+            const Sphere s = fit(pos, x, cand, x);  // coordinates relative to x, the candidates' centre
             if (!s.ok) return false;
             Vec next;
             if (std::abs(s.u4) > 1e-12 * std::max(1.0, s.u.norm())) {
@@ -121,28 +155,49 @@ public:
         return true;
     }
 
-    /// Principal curvatures at a surface point from finite differences of the potential.
-    bool curvatures(const Vec& x, double& k1, double& k2) const
+    /// Principal curvatures at a surface point x: gradient and Hessian of the MLS potential
+    /// f(y) = u0(y) + u(y).y + u4(y)|y|^2 (local coordinates y about x, so y = 0 there) by
+    /// carrying the weight derivatives through the closed-form fit (Jet: exact, no step size).
+    bool curvatures(const Vec& x, double& k1, double& k2, const std::vector<Sample>* cand = nullptr,
+                    const Vec& centre = Vec::Zero()) const
     {
-        const double h = 0.01 * meanR_;
-        const double f0 = potential(x, x);
-        double fp[3], fm[3];
-        Vec g;
-        Eigen::Matrix3d H;
-        for (int a = 0; a < 3; ++a) {
-            const Vec e = Vec::Unit(a) * h;
-            fp[a] = potential(x + e, x);
-            fm[a] = potential(x - e, x);
-            g[a] = (fp[a] - fm[a]) / (2 * h);
-            H(a, a) = (fp[a] - 2 * f0 + fm[a]) / (h * h);
-        }
-        for (int a = 0; a < 3; ++a)
-            for (int b = a + 1; b < 3; ++b) {
-                const Vec ea = Vec::Unit(a) * h, eb = Vec::Unit(b) * h;
-                const double v = (potential(x + ea + eb, x) - potential(x + ea - eb, x) - potential(x - ea + eb, x) +
-                                  potential(x - ea - eb, x)) / (4 * h * h);
-                H(a, b) = H(b, a) = v;
+        Jet sw, spn, spp, sp[3], sn[3];
+        forEachNear(x, x, cand, centre, [&](const Vec& q, const Vec& n, double h2, double d2) {
+            const double t = 1.0 - d2 / h2;
+            const Vec dq = -q;  // y - p_i at y = 0
+            Jet w;  // w = t^4, t = 1 - |y - p|^2 / h^2
+            w.v = t * t * t * t;
+            w.g = (-8.0 * t * t * t / h2) * dq;
+            w.H = (48.0 * t * t / (h2 * h2)) * dq * dq.transpose() - (8.0 * t * t * t / h2) * Eigen::Matrix3d::Identity();
+            sw += w;
+            spn += n.dot(q) * w;
+            spp += q.squaredNorm() * w;
+            for (int a = 0; a < 3; ++a) {
+                sp[a] += q[a] * w;
+                sn[a] += n[a] * w;
             }
+        });
+        if (!(sw.v > 0)) return false;
+        const Jet inv = inverse(sw);
+        Jet bc = Jet::constant(0), bb = Jet::constant(0);
+        for (int a = 0; a < 3; ++a) bc += sp[a] * sn[a], bb += sp[a] * sp[a];
+        const Jet num = spn - bc * inv, den = spp - bb * inv;
+        if (!(den.v > 0)) return false;
+        const Jet u4 = (0.5 * o_.sphericalParameter) * (num / den);
+        Jet u[3], ub = Jet::constant(0);
+        for (int a = 0; a < 3; ++a) {
+            u[a] = (sn[a] - 2.0 * (u4 * sp[a])) * inv;
+            ub += u[a] * sp[a];
+        }
+        const Jet u0 = -1.0 * ((ub + u4 * spp) * inv);
+        // f at y = 0 with y as a jet: grad f = grad u0 + u, Hess f = Hess u0 + du_j/dy_k + du_k/dy_j + 2 u4 I
+        Vec g;
+        Eigen::Matrix3d H = u0.H + 2.0 * u4.v * Eigen::Matrix3d::Identity();
+        for (int a = 0; a < 3; ++a) {
+            g[a] = u0.g[a] + u[a].v;
+            H.row(a) += u[a].g.transpose();
+            H.col(a) += u[a].g;
+        }
         const double gl = g.norm();
         if (!(gl > 0) || !H.allFinite()) return false;
         const Vec nrm = g / gl;
@@ -166,7 +221,7 @@ private:
     const std::vector<Vec>& p_;
     std::vector<Vec> n_;
     ApssOptions o_;
-    std::vector<double> r_;
+    std::vector<double> r_, h2_;  // vertex radii; squared support radii (s r_i)^2
     double rMax_ = 0, meanR_ = 0;
     std::unique_ptr<PointGrid> grid_;
 };
@@ -212,12 +267,17 @@ ApssCurvatures apssCurvatures(const Mesh& mesh, const ApssOptions& options)
     const double nan = std::numeric_limits<double>::quiet_NaN();
     out.k1.assign(mesh.vertices.size(), nan);
     out.k2.assign(mesh.vertices.size(), nan);
-    tbb::parallel_for(std::size_t(0), mesh.vertices.size(), [&](std::size_t v) {
-        Vec p;
-        double k1, k2;
-        if (apss.project(mesh.vertices[v], p) && apss.curvatures(p, k1, k2)) {
-            out.k1[v] = k1;
-            out.k2[v] = k2;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.vertices.size()), [&](const auto& r) {
+        std::vector<Apss::Sample> cand;
+        for (std::size_t v = r.begin(); v != r.end(); ++v) {
+            const Vec& x = mesh.vertices[v];
+            apss.candidates(x, cand);  // every fit of this vertex reads this list (no hashing)
+            Vec p;
+            double k1, k2;
+            if (apss.project(x, p, &cand) && apss.curvatures(p, k1, k2, &cand, x)) {
+                out.k1[v] = k1;
+                out.k2[v] = k2;
+            }
         }
     });
     return out;
