@@ -33,6 +33,22 @@ TEST_CASE("heaviside has the A.1 shape with the 1/pi term", "[levelset]")
     CHECK((lsgrain::heaviside(h, eps) - lsgrain::heaviside(-h, eps)) / (2 * h) == Approx(1.0 / eps).epsilon(1e-6));
 }
 
+TEST_CASE("sinPi and the tabulated mass weight agree with their definitions", "[levelset]")
+{
+    double sinErr = 0, tabErr = 0;
+    const lsgrain::MassWeight exact(1.0, 1.5, true);
+    const lsgrain::MassWeightTable table(1.5, true);
+    for (int k = -100000; k <= 100000; ++k) {
+        const double r = k / 100000.0;  // sinPi on [-1, 1]
+        sinErr = std::max(sinErr, std::abs(lsgrain::sinPi(r) - std::sin(M_PI * r)));
+        const double u = 3.0 * r + 1e-7 * (k % 7);  // weight on [-3, 3] voxels, off the table nodes
+        tabErr = std::max(tabErr, std::abs(table(u) - exact(u)));
+    }
+    std::printf("sinPi max error %.2e; tabulated mass weight max error %.2e per voxel\n", sinErr, tabErr);
+    CHECK(sinErr < 1e-11);  // degree-15 Taylor polynomial on |pi r| <= pi/2
+    CHECK(tabErr < 1e-6);   // linear interpolation, h = 1/512: h^2/8 max|w''| ~ 5e-7
+}
+
 TEST_CASE("sphere at N = 50: volume, centroid and inertia match the analytic sphere", "[levelset]")
 {
     const double R = 0.03, rho = 2700;
