@@ -33,6 +33,7 @@ add_library(lsgrain
   lsgrain/study/shape_study.cpp
   lsgrain/study/study_outputs.cpp
   lsgrain/study/grading.cpp
+  lsgrain/dem/shape.cpp
 )
 add_library(lsgrain::lsgrain ALIAS lsgrain)
 target_include_directories(lsgrain PUBLIC

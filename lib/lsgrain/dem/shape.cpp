@@ -1,0 +1,158 @@
+#include "lsgrain/dem/shape.h"
+
+#include "lsgrain/asperity/point_grid.h"
+#include "lsgrain/error.h"
+#include "lsgrain/levelset/grid_mass.h"
+#include "lsgrain/levelset/to_mesh.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <unordered_map>
+
+namespace lsgrain {
+namespace {
+
+/// Greedy dart throwing over `cand` in order: keep a candidate if no kept one is within r.
+std::vector<int> spacedSubset(const std::vector<Eigen::Vector3d>& cand, double r)
+{
+    std::vector<int> kept;
+    std::unordered_map<std::int64_t, std::vector<int>> cells;
+    auto key = [r](const Eigen::Vector3d& p, int di, int dj, int dk) {
+        const std::int64_t i = std::int64_t(std::floor(p.x() / r)) + di, j = std::int64_t(std::floor(p.y() / r)) + dj,
+                           k = std::int64_t(std::floor(p.z() / r)) + dk;
+        return (i & 0x1fffff) | ((j & 0x1fffff) << 21) | ((k & 0x1fffff) << 42);
+    };
+    for (int c = 0; c < int(cand.size()); ++c) {
+        bool free = true;
+        for (int di = -1; di <= 1 && free; ++di)
+            for (int dj = -1; dj <= 1 && free; ++dj)
+                for (int dk = -1; dk <= 1 && free; ++dk) {
+                    const auto it = cells.find(key(cand[c], di, dj, dk));
+                    if (it == cells.end()) continue;
+                    for (int s : it->second)
+                        if ((cand[s] - cand[c]).squaredNorm() < r * r) free = false;
+                }
+        if (!free) continue;
+        cells[key(cand[c], 0, 0, 0)].push_back(c);
+        kept.push_back(c);
+    }
+    return kept;
+}
+
+/// ~`target` nodes spread evenly over the surface (Poisson-disk by dart throwing over 8 area-
+/// weighted random candidates per node, spacing bisected to the target count); node areas from a
+/// second sample of 32 points per node, each giving its share to the nearest node (a discrete
+/// Voronoi area). Deterministic per seed.
+std::vector<SurfaceNode> sampleNodes(const Mesh& m, int target, unsigned seed)
+{
+    std::vector<double> cum;
+    double area = 0;
+    for (const auto& t : m.triangles) {
+        area += 0.5 * (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]).norm();
+        cum.push_back(area);
+    }
+    std::mt19937_64 rng(seed);
+    auto U = [&rng] { return double(rng() >> 11) * 0x1.0p-53; };  // [0, 1), the same on every platform
+    auto randomPoints = [&](std::size_t n) {  // area-weighted uniform points on the triangles
+        std::vector<Eigen::Vector3d> out(n);
+        for (auto& p : out) {
+            const std::size_t f = std::min(std::size_t(std::lower_bound(cum.begin(), cum.end(), U() * area) - cum.begin()),
+                                           m.triangles.size() - 1);
+            const auto& t = m.triangles[f];
+            double a = U(), b = U();
+            if (a + b > 1) a = 1 - a, b = 1 - b;
+            p = m.vertices[t[0]] + a * (m.vertices[t[1]] - m.vertices[t[0]]) + b * (m.vertices[t[2]] - m.vertices[t[0]]);
+        }
+        return out;
+    };
+    std::vector<Eigen::Vector3d> cand = randomPoints(std::size_t(8) * std::size_t(target));
+    double lo = 0.2 * std::sqrt(area / target), hi = 3.0 * std::sqrt(area / target);
+    std::vector<int> kept;
+    for (int it = 0; it < 40; ++it) {
+        kept = spacedSubset(cand, 0.5 * (lo + hi));
+        if (std::abs(int(kept.size()) - target) <= target / 50) break;
+        (int(kept.size()) > target ? lo : hi) = 0.5 * (lo + hi);
+    }
+    std::vector<Eigen::Vector3d> pts;
+    for (int k : kept) pts.push_back(cand[std::size_t(k)]);
+    std::vector<SurfaceNode> nodes(pts.size());
+    for (std::size_t k = 0; k < pts.size(); ++k) nodes[k].x = pts[k];
+    const double spacing = std::sqrt(area / double(pts.size()));
+    const PointGrid grid(pts, spacing);
+    // Areas from a second, denser sample (32 per node: ~18 % noise per node area).
+    cand = randomPoints(std::size_t(32) * pts.size());
+    for (const auto& p : cand) {
+        int best = -1;
+        double bd = 1e300;
+        for (double rr = spacing; best < 0; rr *= 2)
+            grid.forEachWithin(p, rr, [&](int i, double d2) {
+                if (d2 < bd || (d2 == bd && i < best)) bd = d2, best = i;
+            });
+        nodes[std::size_t(best)].area += area / double(cand.size());
+    }
+    return nodes;
+}
+
+}  // namespace
+
+void validate(const ShapeOptions& o)
+{
+    if (!(o.density > 0 && o.density < 1e5)) throw Error("shape density must lie in (0, 1e5) kg/m^3");
+    if (o.nodes < 10 || o.nodes > 1000000) throw Error("shape node count must lie in 10..1000000");
+}
+
+Shape Shape::fromLevelSet(const openvdb::FloatGrid& grid, const ShapeOptions& o)
+{
+    validate(o);
+    const MassProperties mp = massProperties(grid, o.density);
+    if (!(mp.volume > 0)) throw Error("grid '" + grid.getName() + "' encloses no volume");
+    Shape s;
+    s.grid_ = grid.deepCopy();
+    s.mass_ = mp.mass;
+    s.volume_ = mp.volume;
+    s.inertia_ = mp.principalMoments;
+    s.R_ = mp.principalAxes;  // columns: the body axes in grid-world coordinates (right-handed)
+    s.c_ = mp.centroid;
+    Mesh surface = levelSetToMesh(grid);
+    for (auto& v : surface.vertices) v = s.R_.transpose() * (v - s.c_);  // into the body frame
+    s.nodes_ = sampleNodes(surface, o.nodes, o.seed);
+    for (const auto& n : s.nodes_) s.radius_ = std::max(s.radius_, n.x.norm());
+    s.radius_ += grid.voxelSize()[0];  // the nodes lie on the mesh, within a voxel of the zero level
+    return s;
+}
+
+bool sampleShape(const Shape& shape, openvdb::FloatGrid::ConstAccessor& acc, const Eigen::Vector3d& y, double& phi,
+                 Eigen::Vector3d& gradient)
+{
+    const Eigen::Vector3d x = shape.centre() + shape.rotation() * y;
+    const openvdb::Vec3d ijk = shape.grid().worldToIndex(openvdb::Vec3d(x.x(), x.y(), x.z()));
+    const openvdb::Coord c0(int(std::floor(ijk.x())), int(std::floor(ijk.y())), int(std::floor(ijk.z())));
+    const double fx = ijk.x() - c0.x(), fy = ijk.y() - c0.y(), fz = ijk.z() - c0.z();
+    double v[2][2][2];
+    bool active = false;
+    for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j)
+            for (int k = 0; k < 2; ++k) {
+                const openvdb::Coord c = c0.offsetBy(i, j, k);
+                v[i][j][k] = acc.getValue(c);
+                active |= acc.isValueOn(c);
+            }
+    if (!active) return false;
+    auto lerp = [](double a, double b, double t) { return a + t * (b - a); };
+    double e[2][2], dz[2][2];
+    for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j) {
+            e[i][j] = lerp(v[i][j][0], v[i][j][1], fz);
+            dz[i][j] = v[i][j][1] - v[i][j][0];
+        }
+    const double e0 = lerp(e[0][0], e[0][1], fy), e1 = lerp(e[1][0], e[1][1], fy);
+    phi = lerp(e0, e1, fx);
+    const Eigen::Vector3d gIndex(e1 - e0, lerp(e[0][1] - e[0][0], e[1][1] - e[1][0], fx),
+                                 lerp(lerp(dz[0][0], dz[0][1], fy), lerp(dz[1][0], dz[1][1], fy), fx));
+    gradient = shape.rotation().transpose() * gIndex / shape.grid().voxelSize()[0];  // grid world -> body frame
+    return true;
+}
+
+}  // namespace lsgrain

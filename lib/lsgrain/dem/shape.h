@@ -1,0 +1,55 @@
+// Shape: one rigid particle shape for LS-DEM (paper section 4.1, issue 5), shared by any number of
+// bodies: its narrow-band level set (kept as built and sampled through the map from the body frame,
+// x_grid = centre + rotation * y), its mass properties in the principal frame (centroid at the
+// origin, principal axes along x, y, z), a bounding radius and surface nodes with area weights.
+// Units: m, kg, kg m^2, m^2.
+#pragma once
+#include <Eigen/Core>
+#include <openvdb/openvdb.h>
+#include <vector>
+
+namespace lsgrain {
+
+struct SurfaceNode {
+    Eigen::Vector3d x;  ///< body frame, m
+    double area = 0;    ///< m^2; the nodes' areas sum to the surface area
+};
+
+struct ShapeOptions {
+    double density = 2700;  ///< kg/m^3
+    int nodes = 2000;       ///< target node count (the result is within 2 %)
+    unsigned seed = 1;      ///< node sampling
+};
+
+/// Throws lsgrain::Error naming the bad option.
+void validate(const ShapeOptions& options);
+
+class Shape {
+public:
+    /// From a level set (m, positive outside). Throws lsgrain::Error for a grid enclosing nothing.
+    static Shape fromLevelSet(const openvdb::FloatGrid& grid, const ShapeOptions& options = {});
+
+    double mass() const { return mass_; }                                ///< kg
+    double volume() const { return volume_; }                            ///< m^3
+    const Eigen::Vector3d& principalInertia() const { return inertia_; } ///< kg m^2 about body x, y, z (ascending)
+    double boundingRadius() const { return radius_; }                    ///< m, about the centroid
+    const std::vector<SurfaceNode>& nodes() const { return nodes_; }
+    const Eigen::Matrix3d& rotation() const { return R_; }  ///< grid world x = centre + rotation * y
+    const Eigen::Vector3d& centre() const { return c_; }    ///< m, the centroid in grid world
+    const openvdb::FloatGrid& grid() const { return *grid_; }
+
+private:
+    openvdb::FloatGrid::ConstPtr grid_;
+    Eigen::Matrix3d R_ = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d c_ = Eigen::Vector3d::Zero(), inertia_ = Eigen::Vector3d::Zero();
+    double mass_ = 0, volume_ = 0, radius_ = 0;
+    std::vector<SurfaceNode> nodes_;
+};
+
+/// Level-set value (m) and gradient (body frame) of `shape` at body-frame point y, by trilinear
+/// interpolation of the 8 voxels around y read through `acc` (one accessor per thread; no dense
+/// copy). Returns false where none of the 8 voxels is in the narrow band (no contact possible).
+bool sampleShape(const Shape& shape, openvdb::FloatGrid::ConstAccessor& acc, const Eigen::Vector3d& y, double& phi,
+                 Eigen::Vector3d& gradient);
+
+}  // namespace lsgrain
