@@ -34,6 +34,7 @@ add_library(lsgrain
   lsgrain/study/study_outputs.cpp
   lsgrain/study/grading.cpp
   lsgrain/dem/shape.cpp
+  lsgrain/dem/rigid_body.cpp
 )
 add_library(lsgrain::lsgrain ALIAS lsgrain)
 target_include_directories(lsgrain PUBLIC

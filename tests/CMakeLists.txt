@@ -16,6 +16,7 @@ add_executable(lsgrain_tests
   test_apss.cpp
   test_study.cpp
   test_dem_shape.cpp
+  test_dem_rigid_body.cpp
 )
 target_link_libraries(lsgrain_tests PRIVATE lsgrain::lsgrain Catch2::Catch2)
 target_compile_definitions(lsgrain_tests PRIVATE
