@@ -35,6 +35,7 @@ add_library(lsgrain
   lsgrain/study/grading.cpp
   lsgrain/dem/shape.cpp
   lsgrain/dem/rigid_body.cpp
+  lsgrain/dem/broad_phase.cpp
 )
 add_library(lsgrain::lsgrain ALIAS lsgrain)
 target_include_directories(lsgrain PUBLIC

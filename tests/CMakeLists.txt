@@ -17,6 +17,7 @@ add_executable(lsgrain_tests
   test_study.cpp
   test_dem_shape.cpp
   test_dem_rigid_body.cpp
+  test_dem_broad_phase.cpp
 )
 target_link_libraries(lsgrain_tests PRIVATE lsgrain::lsgrain Catch2::Catch2)
 target_compile_definitions(lsgrain_tests PRIVATE
