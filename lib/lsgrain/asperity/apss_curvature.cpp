@@ -36,7 +36,6 @@ struct Sphere {
     double u0 = 0, u4 = 0;
     Vec u = Vec::Zero();
     bool ok = false;
-    double at(const Vec& x) const { return u0 + u.dot(x) + u4 * x.squaredNorm(); }
 };
 
 class Apss {
@@ -122,9 +121,6 @@ public:
         s.ok = std::isfinite(s.u0) && s.u.allFinite() && std::isfinite(s.u4);
         return s;
     }
-
-    /// MLS potential f(y) = sphere fitted at y, evaluated at y (local coordinates about origin).
-    double potential(const Vec& y, const Vec& origin) const { return fit(y, origin).at(y - origin); }
 
     /// Projection of vertex x onto the APSS surface (MeshLab's iteration); false if it left the domain.
     bool project(const Vec& x, Vec& out, const std::vector<Sample>* cand = nullptr) const
