@@ -47,9 +47,10 @@ TEST_CASE("Shape of a sphere: mass, inertia, nodes, bounding radius, sampling", 
     auto g = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(float(R), openvdb::Vec3f(ctr.x(), ctr.y(), ctr.z()), float(dx), 3.0f);
     const lsgrain::Shape s = lsgrain::Shape::fromLevelSet(*g, {kRho, 2000, 1});
     const double m = kRho * 4.0 / 3.0 * M_PI * R * R * R, I = 0.4 * m * R * R;
-    double area = 0, rmin = 1e9, rmax = 0, amin = 1e9, amax = 0;
+    double area = 0, area2 = 0, rmin = 1e9, rmax = 0, amin = 1e9, amax = 0;
     for (const auto& n : s.nodes()) {
         area += n.area;
+        area2 += n.area * n.area;
         rmin = std::min(rmin, n.x.norm()), rmax = std::max(rmax, n.x.norm());
         amin = std::min(amin, n.area), amax = std::max(amax, n.area);
     }
@@ -66,7 +67,11 @@ TEST_CASE("Shape of a sphere: mass, inertia, nodes, bounding radius, sampling", 
     CHECK(area == Approx(4 * M_PI * R * R).epsilon(0.01));       // iso-surface mesh area (faceting < 1 %)
     CHECK(rmin > R - 0.1 * dx);                                  // nodes on the zero level set
     CHECK(rmax < R + 0.1 * dx);
-    CHECK(amax < 8.0 * amin);                                    // even spread (Poisson disk; areas carry ~18 % sampling noise)
+    const double meanA = area / s.nodes().size(), cv = std::sqrt(area2 / s.nodes().size() - meanA * meanA) / meanA;
+    std::printf("Shape sphere: node area coefficient of variation %.3f\n", cv);
+    // Poisson-disk Voronoi cells vary by ~15 %, the 32-sample area estimate adds ~18 %: ~0.25 in
+    // all; uniformly random nodes would give ~0.5 (exponential-like cell areas).
+    CHECK(cv < 0.3);
     CHECK(s.boundingRadius() >= rmax);
     // Trilinear sampling through an accessor: phi = |y| - R and the gradient is radial.
     auto acc = s.grid().getConstAccessor();

@@ -58,13 +58,14 @@ namespace lsgrain {
 class MassWeightTable {
 public:
     static constexpr int kPerVoxel = 512;
-    MassWeightTable(double epsilonVoxels, bool corrected) : w_(1.0, epsilonVoxels, corrected)
+    MassWeightTable(double epsilonVoxels, bool corrected)
     {
+        const MassWeight w(1.0, epsilonVoxels, corrected);
         reach_ = epsilonVoxels + (corrected ? 1.0 : 0.0);
         const int n = int(std::ceil(reach_ * kPerVoxel));
         reach_ = double(n) / kPerVoxel;
         table_.resize(2 * n + 2);
-        for (int i = 0; i <= 2 * n + 1; ++i) table_[i] = w_(double(i) / kPerVoxel - reach_);
+        for (int i = 0; i <= 2 * n + 1; ++i) table_[i] = w(double(i) / kPerVoxel - reach_);
     }
     double reach() const { return reach_; }  ///< w = 1 for u <= -reach, 0 for u >= reach
     /// w(u), u = phi / dx
@@ -79,7 +80,6 @@ public:
     }
 
 private:
-    MassWeight w_;
     double reach_ = 0;
     std::vector<double> table_;
 };
