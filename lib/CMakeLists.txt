@@ -36,6 +36,9 @@ add_library(lsgrain
   lsgrain/dem/shape.cpp
   lsgrain/dem/rigid_body.cpp
   lsgrain/dem/broad_phase.cpp
+  lsgrain/dem/contact_geometry.cpp
+  lsgrain/dem/contact_law.cpp
+  lsgrain/dem/simulation.cpp
 )
 add_library(lsgrain::lsgrain ALIAS lsgrain)
 target_include_directories(lsgrain PUBLIC

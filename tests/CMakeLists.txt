@@ -18,6 +18,9 @@ add_executable(lsgrain_tests
   test_dem_shape.cpp
   test_dem_rigid_body.cpp
   test_dem_broad_phase.cpp
+  test_dem_contact.cpp
+  test_dem_simulation.cpp
+  dem_support.cpp
 )
 target_link_libraries(lsgrain_tests PRIVATE lsgrain::lsgrain Catch2::Catch2)
 target_compile_definitions(lsgrain_tests PRIVATE

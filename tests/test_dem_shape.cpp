@@ -74,7 +74,7 @@ TEST_CASE("Shape of a sphere: mass, inertia, nodes, bounding radius, sampling", 
     CHECK(cv < 0.3);
     CHECK(s.boundingRadius() >= rmax);
     // Trilinear sampling through an accessor: phi = |y| - R and the gradient is radial.
-    auto acc = s.grid().getConstAccessor();
+    auto acc = s.grid().getConstUnsafeAccessor();
     double worstPhi = 0, worstDir = 0;
     for (int k = 0; k < 500; ++k) {
         const Eigen::Vector3d dir = Eigen::Vector3d(std::sin(k * 0.7) * std::cos(k * 1.3), std::sin(k * 0.7) * std::sin(k * 1.3),
@@ -114,7 +114,7 @@ TEST_CASE("Shape of a rotated ellipsoid: principal frame along its axes", "[dem]
     for (int a = 0; a < 3; ++a) CHECK(std::abs(s.rotation().col(a).dot(Q.col(a))) > 0.999);
     CHECK(s.rotation().determinant() == Approx(1.0));
     // In the body frame the tips of the axes lie on the surface.
-    auto acc = s.grid().getConstAccessor();
+    auto acc = s.grid().getConstUnsafeAccessor();
     for (int a = 0; a < 3; ++a) {
         double phi;
         Eigen::Vector3d grad;

@@ -14,10 +14,10 @@ BroadPhase::BroadPhase(double skin) : skin_(skin)
     if (!(skin > 0 && std::isfinite(skin))) throw Error("broad-phase skin must be positive (m)");
 }
 
-bool BroadPhase::update(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& r)
+bool BroadPhase::update(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& r, bool force)
 {
     if (x.size() != r.size()) throw Error("broad phase: positions and radii differ in count");
-    bool stale = x0_.size() != x.size();
+    bool stale = force || x0_.size() != x.size();
     for (std::size_t i = 0; i < x.size() && !stale; ++i) stale = (x[i] - x0_[i]).squaredNorm() > 0.25 * skin_ * skin_;
     if (!stale) return false;
     rebuild(x, r);

@@ -15,10 +15,11 @@ public:
     explicit BroadPhase(double skin);
 
     /// Pairs whose bounding spheres (centres x, radii r) are within the skin of touching, for the
-    /// current positions; rebuilds the list when needed (returns true then).
-    bool update(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& r);
+    /// current positions; rebuilds the list when needed or when `force` (returns true then).
+    bool update(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& r, bool force = false);
     const std::vector<std::pair<int, int>>& pairs() const { return pairs_; }
     long rebuilds() const { return rebuilds_; }
+    double skin() const { return skin_; }
 
 private:
     void rebuild(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& r);

@@ -42,9 +42,8 @@ std::vector<int> spacedSubset(const std::vector<Eigen::Vector3d>& cand, double r
 }
 
 /// ~`target` nodes spread evenly over the surface (Poisson-disk by dart throwing over 8 area-
-/// weighted random candidates per node, spacing bisected to the target count); node areas from a
-/// second sample of 32 points per node, each giving its share to the nearest node (a discrete
-/// Voronoi area). Deterministic per seed.
+/// weighted random candidates per node, spacing bisected to the target count); node areas are
+/// their restricted Voronoi cells on the mesh (see below). Deterministic per seed.
 std::vector<SurfaceNode> sampleNodes(const Mesh& m, int target, unsigned seed)
 {
     std::vector<double> cum;
@@ -81,16 +80,29 @@ std::vector<SurfaceNode> sampleNodes(const Mesh& m, int target, unsigned seed)
     for (std::size_t k = 0; k < pts.size(); ++k) nodes[k].x = pts[k];
     const double spacing = std::sqrt(area / double(pts.size()));
     const PointGrid grid(pts, spacing);
-    // Areas from a second, denser sample (32 per node: ~18 % noise per node area).
-    cand = randomPoints(std::size_t(32) * pts.size());
-    for (const auto& p : cand) {
+    // Areas: each triangle cut into k^2 equal sub-triangles (k from its size, ~64 per node in all),
+    // each giving its area to the node nearest its centroid: a discrete restricted Voronoi area,
+    // stratified, so the per-node error is a boundary effect (a few %), not sampling noise.
+    const double subArea = area / (64.0 * double(pts.size()));
+    auto nearest = [&](const Eigen::Vector3d& p) {
         int best = -1;
         double bd = 1e300;
         for (double rr = spacing; best < 0; rr *= 2)
             grid.forEachWithin(p, rr, [&](int i, double d2) {
                 if (d2 < bd || (d2 == bd && i < best)) bd = d2, best = i;
             });
-        nodes[std::size_t(best)].area += area / double(cand.size());
+        return best;
+    };
+    for (const auto& t : m.triangles) {
+        const Eigen::Vector3d a = m.vertices[t[0]], e1 = m.vertices[t[1]] - a, e2 = m.vertices[t[2]] - a;
+        const double at = 0.5 * e1.cross(e2).norm();
+        const int k = std::max(1, int(std::ceil(std::sqrt(at / subArea))));
+        const double share = at / double(k * k);
+        for (int i = 0; i < k; ++i)
+            for (int j = 0; i + j < k; ++j) {  // upright sub-triangle (i, j) and, where it exists, the inverted one
+                nodes[std::size_t(nearest(a + (e1 * (i + 1.0 / 3) + e2 * (j + 1.0 / 3)) / k))].area += share;
+                if (i + j + 1 < k) nodes[std::size_t(nearest(a + (e1 * (i + 2.0 / 3) + e2 * (j + 2.0 / 3)) / k))].area += share;
+            }
     }
     return nodes;
 }
@@ -120,14 +132,20 @@ Shape Shape::fromLevelSet(const openvdb::FloatGrid& grid, const ShapeOptions& o)
     s.nodes_ = sampleNodes(surface, o.nodes, o.seed);
     for (const auto& n : s.nodes_) s.radius_ = std::max(s.radius_, n.x.norm());
     s.radius_ += grid.voxelSize()[0];  // the nodes lie on the mesh, within a voxel of the zero level
+    s.dx_ = grid.voxelSize()[0];
+    auto toIndex = [&](const Eigen::Vector3d& y) {
+        const Eigen::Vector3d x = s.c_ + s.R_ * y;
+        const openvdb::Vec3d i = grid.worldToIndex(openvdb::Vec3d(x.x(), x.y(), x.z()));
+        return Eigen::Vector3d(i.x(), i.y(), i.z());
+    };
+    s.b_ = toIndex(Eigen::Vector3d::Zero());
+    for (int k = 0; k < 3; ++k) s.A_.col(k) = toIndex(Eigen::Vector3d::Unit(k)) - s.b_;  // the map is affine
     return s;
 }
 
-bool sampleShape(const Shape& shape, openvdb::FloatGrid::ConstAccessor& acc, const Eigen::Vector3d& y, double& phi,
-                 Eigen::Vector3d& gradient)
+bool sampleShape(const Shape& shape, ShapeAccessor& acc, const Eigen::Vector3d& y, double& phi, Eigen::Vector3d& gradient)
 {
-    const Eigen::Vector3d x = shape.centre() + shape.rotation() * y;
-    const openvdb::Vec3d ijk = shape.grid().worldToIndex(openvdb::Vec3d(x.x(), x.y(), x.z()));
+    const Eigen::Vector3d ijk = shape.indexMatrix() * y + shape.indexOffset();
     const openvdb::Coord c0(int(std::floor(ijk.x())), int(std::floor(ijk.y())), int(std::floor(ijk.z())));
     const double fx = ijk.x() - c0.x(), fy = ijk.y() - c0.y(), fz = ijk.z() - c0.z();
     double v[2][2][2];
@@ -136,10 +154,15 @@ bool sampleShape(const Shape& shape, openvdb::FloatGrid::ConstAccessor& acc, con
         for (int j = 0; j < 2; ++j)
             for (int k = 0; k < 2; ++k) {
                 const openvdb::Coord c = c0.offsetBy(i, j, k);
-                v[i][j][k] = acc.getValue(c);
-                active |= acc.isValueOn(c);
+                float value;
+                active |= acc.probeValue(c, value);
+                v[i][j][k] = value;
             }
-    if (!active) return false;
+    if (!active) {  // outside the band: the background value (+ outside, - inside), no gradient
+        phi = v[0][0][0];
+        gradient.setZero();
+        return false;
+    }
     auto lerp = [](double a, double b, double t) { return a + t * (b - a); };
     double e[2][2], dz[2][2];
     for (int i = 0; i < 2; ++i)
@@ -151,7 +174,7 @@ bool sampleShape(const Shape& shape, openvdb::FloatGrid::ConstAccessor& acc, con
     phi = lerp(e0, e1, fx);
     const Eigen::Vector3d gIndex(e1 - e0, lerp(e[0][1] - e[0][0], e[1][1] - e[1][0], fx),
                                  lerp(lerp(dz[0][0], dz[0][1], fy), lerp(dz[1][0], dz[1][1], fy), fx));
-    gradient = shape.rotation().transpose() * gIndex / shape.grid().voxelSize()[0];  // grid world -> body frame
+    gradient = shape.indexMatrix().transpose() * gIndex;  // chain rule: index -> body frame
     return true;
 }
 

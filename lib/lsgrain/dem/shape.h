@@ -37,10 +37,16 @@ public:
     const Eigen::Matrix3d& rotation() const { return R_; }  ///< grid world x = centre + rotation * y
     const Eigen::Vector3d& centre() const { return c_; }    ///< m, the centroid in grid world
     const openvdb::FloatGrid& grid() const { return *grid_; }
+    /// Index-space position of body-frame y: indexMatrix() * y + indexOffset() (the grid's affine map).
+    const Eigen::Matrix3d& indexMatrix() const { return A_; }
+    const Eigen::Vector3d& indexOffset() const { return b_; }
+    double voxelSize() const { return dx_; }  ///< m
 
 private:
     openvdb::FloatGrid::ConstPtr grid_;
-    Eigen::Matrix3d R_ = Eigen::Matrix3d::Identity();
+    Eigen::Matrix3d R_ = Eigen::Matrix3d::Identity(), A_ = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d b_ = Eigen::Vector3d::Zero();
+    double dx_ = 0;
     Eigen::Vector3d c_ = Eigen::Vector3d::Zero(), inertia_ = Eigen::Vector3d::Zero();
     double mass_ = 0, volume_ = 0, radius_ = 0;
     std::vector<SurfaceNode> nodes_;
@@ -48,8 +54,10 @@ private:
 
 /// Level-set value (m) and gradient (body frame) of `shape` at body-frame point y, by trilinear
 /// interpolation of the 8 voxels around y read through `acc` (one accessor per thread; no dense
-/// copy). Returns false where none of the 8 voxels is in the narrow band (no contact possible).
-bool sampleShape(const Shape& shape, openvdb::FloatGrid::ConstAccessor& acc, const Eigen::Vector3d& y, double& phi,
+/// copy; the accessor is the unregistered kind, cheap to make per task). Returns false where none of
+/// the 8 voxels is in the narrow band (phi is then the background value, +-band width: a bound).
+using ShapeAccessor = openvdb::FloatGrid::ConstUnsafeAccessor;
+bool sampleShape(const Shape& shape, ShapeAccessor& acc, const Eigen::Vector3d& y, double& phi,
                  Eigen::Vector3d& gradient);
 
 }  // namespace lsgrain

@@ -1,0 +1,295 @@
+#include "lsgrain/dem/simulation.h"
+
+#include "lsgrain/error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <tbb/parallel_for.h>
+
+namespace lsgrain {
+namespace {
+
+bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
+
+std::string bodyName(int b) { return b < 0 ? "wall " + std::to_string(-1 - b) : "body " + std::to_string(b); }
+
+}  // namespace
+
+Simulation::Simulation(std::vector<std::shared_ptr<const Shape>> shapes, std::shared_ptr<const ContactLaw> law,
+                       const SimulationOptions& o)
+    : shapes_(std::move(shapes)), law_(std::move(law)), o_(o), dt_(o.dt)
+{
+    if (shapes_.empty()) throw Error("simulation: no shapes");
+    for (const auto& s : shapes_)
+        if (!s) throw Error("simulation: a null shape");
+    if (!law_) throw Error("simulation: no contact law");
+    if (!(o.dt >= 0 && std::isfinite(o.dt))) throw Error("simulation: dt must be >= 0 s (0 = automatic)");
+    if (!(o.timeStepFactor > 0 && o.timeStepFactor < 2)) throw Error("simulation: time-step factor must lie in (0, 2)");
+    if (!o.gravity.allFinite()) throw Error("simulation: gravity must be finite (m/s^2)");
+    if (!(o.friction >= 0 && std::isfinite(o.friction))) throw Error("simulation: friction must be >= 0");
+    if (!(o.localDamping >= 0 && o.localDamping < 1)) throw Error("simulation: local damping must lie in [0, 1)");
+    if (!(o.globalDamping >= 0 && std::isfinite(o.globalDamping))) throw Error("simulation: global damping must be >= 0 (1/s)");
+    if (!(o.skin >= 0 && o.nodeMargin >= 0 && std::isfinite(o.skin) && std::isfinite(o.nodeMargin)))
+        throw Error("simulation: skin and node margin must be >= 0 (m)");
+    if (!(o.initialOverlap >= 0 && o.maxOverlap > 0 && o.maxOverlap < 1))
+        throw Error("simulation: overlap limits must lie in [0, 1) of the bounding radius");
+}
+
+int Simulation::addBody(const Body& b)
+{
+    if (b.shape < 0 || b.shape >= int(shapes_.size())) throw Error("simulation: body shape index " + std::to_string(b.shape) + " out of range");
+    if (!finite(b.x) || !finite(b.v) || !finite(b.w) || !b.q.coeffs().allFinite() || std::abs(b.q.norm() - 1) > 1e-6)
+        throw Error("simulation: body " + std::to_string(bodies_.size()) + " has a non-finite state or a non-unit quaternion");
+    bodies_.push_back(b);
+    forcesValid_ = false;
+    return int(bodies_.size()) - 1;
+}
+
+int Simulation::addWall(const Wall& w)
+{
+    if (!finite(w.point) || !finite(w.velocity) || !finite(w.normal) || std::abs(w.normal.norm() - 1) > 1e-9)
+        throw Error("simulation: wall " + std::to_string(walls_.size()) + " needs a finite point, velocity and unit normal");
+    if (!(w.friction >= 0 && std::isfinite(w.friction))) throw Error("simulation: wall friction must be >= 0");
+    walls_.push_back(w);
+    forcesValid_ = false;
+    return int(walls_.size()) - 1;
+}
+
+void Simulation::validateStart()
+{
+    if (bodies_.empty()) throw Error("simulation: no bodies");
+    double mMin = 1e300, rMin = 1e300, aMin = 1e300, dxMin = 1e300;
+    for (const Body& b : bodies_) {
+        const Shape& s = shape(b.shape);
+        mMin = std::min(mMin, s.mass());
+        rMin = std::min(rMin, s.boundingRadius());
+        dxMin = std::min(dxMin, s.voxelSize());
+        for (const auto& n : s.nodes()) aMin = std::min(aMin, n.area);
+    }
+    const double k = law_->minimumStiffness(aMin), limit = 2 * std::sqrt(mMin / k);
+    if (dt_ == 0) dt_ = o_.timeStepFactor * std::sqrt(mMin / k);
+    if (dt_ > limit)
+        throw Error("simulation: time step " + num(dt_) + " s is above the stability limit 2 sqrt(m_min/k) = " + num(limit) + " s");
+    broad_ = BroadPhase(o_.skin > 0 ? o_.skin : 0.1 * rMin);
+    margin_ = o_.nodeMargin > 0 ? o_.nodeMargin : dxMin;
+    started_ = true;
+}
+
+double Simulation::motion(int i, const Eigen::Vector3d& x0, const Eigen::Quaterniond& q0) const
+{
+    const Body& b = bodies_[std::size_t(i)];
+    const double angle = 2 * std::atan2((q0.conjugate() * b.q).vec().norm(), std::abs((q0.conjugate() * b.q).w()));
+    return (b.x - x0).norm() + angle * shape(b.shape).boundingRadius();
+}
+
+void Simulation::updateContactList()
+{
+    const double skin = broad_.skin();
+    std::vector<Eigen::Vector3d> x(bodies_.size());
+    std::vector<double> r(bodies_.size());
+    for (std::size_t i = 0; i < bodies_.size(); ++i) x[i] = bodies_[i].x, r[i] = shape(bodies_[i].shape).boundingRadius();
+    bool wallsMoved = wallPoint0_.size() != walls_.size();
+    for (std::size_t w = 0; w < walls_.size() && !wallsMoved; ++w)
+        wallsMoved = std::abs(walls_[w].normal.dot(walls_[w].point - wallPoint0_[w])) > 0.5 * skin || walls_[w].normal != wallNormal0_[w];
+    if (!broad_.update(x, r, wallsMoved || contacts_.empty())) return;
+    wallPoint0_.clear(), wallNormal0_.clear();
+    for (const Wall& w : walls_) wallPoint0_.push_back(w.point), wallNormal0_.push_back(w.normal);
+    std::vector<std::pair<int, int>> keys = broad_.pairs();
+    for (int i = 0; i < int(bodies_.size()); ++i)
+        for (int w = 0; w < int(walls_.size()); ++w)
+            if (walls_[std::size_t(w)].normal.dot(x[std::size_t(i)] - walls_[std::size_t(w)].point) < r[std::size_t(i)] + skin)
+                keys.emplace_back(i, -1 - w);
+    std::sort(keys.begin(), keys.end());
+    std::vector<Contact> next(keys.size());
+    std::size_t old = 0;
+    for (std::size_t k = 0; k < keys.size(); ++k) {  // both lists sorted: carry histories and node lists over
+        while (old < contacts_.size() && std::make_pair(contacts_[old].a, contacts_[old].b) < keys[k]) ++old;
+        if (old < contacts_.size() && contacts_[old].a == keys[k].first && contacts_[old].b == keys[k].second)
+            next[k] = std::move(contacts_[old]);
+        else
+            next[k].a = keys[k].first, next[k].b = keys[k].second;
+    }
+    contacts_ = std::move(next);
+}
+
+void Simulation::evaluate(Contact& c, double dt) const
+{
+    const Body& A = bodies_[std::size_t(c.a)];
+    const Shape& sa = shape(A.shape);
+    const Pose& pa = poses_[std::size_t(c.a)];
+    const NodeWeight weight = law_->weight();
+    c.samples = 0;
+    Eigen::Vector3d vRel;
+    double mEff, mu;
+    if (c.b >= 0) {
+        const Body& B = bodies_[std::size_t(c.b)];
+        const Shape& sb = shape(B.shape);
+        const Pose& pb = poses_[std::size_t(c.b)];
+        ShapeAccessor accA(sa.grid().tree()), accB(sb.grid().tree());
+        if (!c.nearValid || motion(c.a, c.xa0, c.qa0) + motion(c.b, c.xb0, c.qb0) > 0.9 * margin_) {
+            nearNodesInShape(sa, pa, sb, pb, accB, margin_, c.nearA);
+            nearNodesInShape(sb, pb, sa, pa, accA, margin_, c.nearB);
+            c.xa0 = A.x, c.qa0 = A.q, c.xb0 = B.x, c.qb0 = B.q, c.nearValid = true;
+            c.samples += long(sa.nodes().size() + sb.nodes().size());
+        }
+        const Eigen::Vector3d centre = 0.5 * (A.x + B.x);
+        NodeSums ab, ba;
+        nodesInShape(sa, pa, sb, pb, accB, c.nearA, weight, centre, ab);
+        nodesInShape(sb, pb, sa, pa, accA, c.nearB, weight, centre, ba);
+        c.samples += long(c.nearA.size() + c.nearB.size());
+        c.geometry = combinePair(ab, ba, centre);
+        const Eigen::Vector3d& p = c.geometry.point;
+        vRel = A.v + A.w.cross(p - A.x) - (B.v + B.w.cross(p - B.x));
+        mEff = sa.mass() * sb.mass() / (sa.mass() + sb.mass());
+        mu = o_.friction;
+    } else {
+        const Wall& w = walls_[std::size_t(-1 - c.b)];
+        const Eigen::Vector3d q0 = c.nearValid ? c.xb0 : w.point;
+        if (!c.nearValid || motion(c.a, c.xa0, c.qa0) + std::abs(w.normal.dot(w.point - q0)) > 0.9 * margin_) {
+            nearNodesToPlane(sa, pa, w.point, w.normal, margin_, c.nearA);
+            c.xa0 = A.x, c.qa0 = A.q, c.xb0 = w.point, c.nearValid = true;
+            c.samples += long(sa.nodes().size());
+        }
+        NodeSums s;
+        nodesInPlane(sa, pa, w.point, w.normal, c.nearA, weight, A.x, s);
+        c.samples += long(c.nearA.size());
+        c.geometry = fromOneSide(s, A.x);
+        vRel = A.v + A.w.cross(c.geometry.point - A.x) - w.velocity;
+        mEff = sa.mass();
+        mu = w.friction;
+    }
+    c.force = law_->force(c.geometry, vRel, mEff, mu, dt, c.history);
+}
+
+void Simulation::computeForces()
+{
+    if (!started_) validateStart();
+    forces(0);
+}
+
+void Simulation::forces(double dt)
+{
+    for (const Body& b : bodies_)
+        if (!finite(b.x) || !finite(b.v) || !finite(b.w))
+            throw Error("simulation: blow-up at step " + std::to_string(steps_) + ": non-finite state of body " +
+                        std::to_string(&b - bodies_.data()));
+    poses_.resize(bodies_.size());
+    for (std::size_t i = 0; i < bodies_.size(); ++i) poses_[i] = Pose{bodies_[i].q.toRotationMatrix(), bodies_[i].x};
+    updateContactList();
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, contacts_.size(), 8), [&](const auto& r) {
+        for (std::size_t k = r.begin(); k < r.end(); ++k) evaluate(contacts_[k], dt);
+    });
+    // Serial sums in the list's fixed order: the same bits for any thread count.
+    F_.assign(bodies_.size(), Eigen::Vector3d::Zero());
+    T_.assign(bodies_.size(), Eigen::Vector3d::Zero());
+    stiffness_.assign(bodies_.size(), 0.0);
+    for (Wall& w : walls_) w.force.setZero(), w.contacts = 0;
+    records_.clear();
+    elastic_ = 0;
+    samples_ = 0;
+    pairs_ = long(contacts_.size());
+    for (const Contact& c : contacts_) {
+        samples_ += c.samples;
+        const ContactGeometry& g = c.geometry;
+        if (!g.touching()) continue;
+        const Shape& sa = shape(bodies_[std::size_t(c.a)].shape);
+        const double rMin = c.b >= 0 ? std::min(sa.boundingRadius(), shape(bodies_[std::size_t(c.b)].shape).boundingRadius())
+                                     : sa.boundingRadius();
+        const double limit = (started_ && steps_ == 0 && dt == 0 ? o_.initialOverlap : o_.maxOverlap) * rMin;
+        if (g.deep || g.depth > limit)
+            throw Error(std::string(steps_ == 0 && dt == 0 ? "simulation: initial overlap" : "simulation: blow-up") + " between body " +
+                        std::to_string(c.a) + " and " + bodyName(c.b) + ": " + (g.deep ? "a node lies deep inside" : num(g.depth) + " m deep") +
+                        " (limit " + num(limit) + " m)");
+        const ContactForce& f = c.force;
+        const Eigen::Vector3d Ft = f.normal + f.tangential;
+        F_[std::size_t(c.a)] += Ft;
+        T_[std::size_t(c.a)] += f.moment + (g.centre - bodies_[std::size_t(c.a)].x).cross(Ft);
+        stiffness_[std::size_t(c.a)] += f.stiffness;
+        if (c.b >= 0) {
+            F_[std::size_t(c.b)] -= Ft;
+            T_[std::size_t(c.b)] -= f.moment + (g.centre - bodies_[std::size_t(c.b)].x).cross(Ft);
+            stiffness_[std::size_t(c.b)] += f.stiffness;
+        } else {
+            Wall& w = walls_[std::size_t(-1 - c.b)];
+            w.force -= Ft;
+            ++w.contacts;
+        }
+        elastic_ += f.energy;
+        const double fnNorm = f.normal.norm();
+        records_.push_back({c.a, c.b, g.point, fnNorm > 0 ? Eigen::Vector3d(f.normal / fnNorm) : Eigen::Vector3d(g.S.normalized()),
+                            f.normal, f.tangential, g.depth, g.count, c.history.sliding});
+    }
+    for (std::size_t i = 0; i < bodies_.size(); ++i) {  // a contact too stiff for dt would blow up
+        const Shape& s = shape(bodies_[i].shape);
+        const double r = s.boundingRadius(), w2 = stiffness_[i] * (1 / s.mass() + r * r / s.principalInertia().minCoeff());
+        if (dt_ * dt_ * w2 > 4)
+            throw Error("simulation: blow-up at step " + std::to_string(steps_) + ": contacts on body " + std::to_string(i) +
+                        " (stiffness " + num(stiffness_[i]) + " N/m) need dt < " + num(2 / std::sqrt(w2)) + " s, dt is " + num(dt_) + " s");
+    }
+    forcesValid_ = true;
+}
+
+void Simulation::step()
+{
+    if (!started_) validateStart();
+    if (!forcesValid_) forces(0);
+    const double h = 0.5 * dt_;
+    auto kickAll = [&] {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, bodies_.size(), 64), [&](const auto& r) {
+            for (std::size_t i = r.begin(); i < r.end(); ++i) {
+                Body& b = bodies_[i];
+                const Shape& s = shape(b.shape);
+                Eigen::Vector3d F = F_[i] + s.mass() * o_.gravity, T = T_[i];
+                if (o_.globalDamping > 0) {
+                    F -= o_.globalDamping * s.mass() * b.v;
+                    T -= o_.globalDamping * angularMomentum(b, s.principalInertia());
+                }
+                if (o_.localDamping > 0)  // Cundall: against each velocity component, |F_i| alpha
+                    for (int k = 0; k < 3; ++k) {
+                        F[k] -= o_.localDamping * std::abs(F[k]) * (b.v[k] > 0 ? 1.0 : b.v[k] < 0 ? -1.0 : 0.0);
+                        T[k] -= o_.localDamping * std::abs(T[k]) * (b.w[k] > 0 ? 1.0 : b.w[k] < 0 ? -1.0 : 0.0);
+                    }
+                kick(b, s.mass(), s.principalInertia(), F, T, h);
+            }
+        });
+    };
+    kickAll();
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, bodies_.size(), 64), [&](const auto& r) {
+        for (std::size_t i = r.begin(); i < r.end(); ++i) drift(bodies_[i], shape(bodies_[i].shape).principalInertia(), dt_);
+    });
+    for (Wall& w : walls_) w.point += w.velocity * dt_;
+    time_ += dt_;
+    ++steps_;
+    forces(dt_);
+    kickAll();
+}
+
+void Simulation::run(long n)
+{
+    for (long k = 0; k < n; ++k) step();
+}
+
+double Simulation::kineticEnergy() const
+{
+    double e = 0;
+    for (const Body& b : bodies_) e += lsgrain::kineticEnergy(b, shape(b.shape).mass(), shape(b.shape).principalInertia());
+    return e;
+}
+
+double Simulation::potentialEnergy() const
+{
+    double e = 0;
+    for (const Body& b : bodies_) e -= shape(b.shape).mass() * o_.gravity.dot(b.x);
+    return e;
+}
+
+std::size_t Simulation::memoryBytes() const
+{
+    std::size_t n = bodies_.capacity() * sizeof(Body) + (F_.capacity() + T_.capacity()) * sizeof(Eigen::Vector3d) +
+                    poses_.capacity() * sizeof(Pose) + stiffness_.capacity() * sizeof(double) +
+                    records_.capacity() * sizeof(ContactRecord) + contacts_.capacity() * sizeof(Contact);
+    for (const Contact& c : contacts_) n += (c.nearA.capacity() + c.nearB.capacity()) * sizeof(std::uint32_t);
+    return n;
+}
+
+}  // namespace lsgrain

@@ -1,0 +1,116 @@
+// Simulation: the LS-DEM engine (paper section 4.1; issue 5). Shapes are shared, bodies are state,
+// walls are planes under external control; a ContactLaw gives the forces. One step() is velocity
+// Verlet (dem/rigid_body.h): half kick, drift, forces at the new positions, half kick. Forces are
+// computed per contact in parallel (TBB) and summed onto bodies serially in the contact list's
+// fixed order, so trajectories are bit-identical whatever the thread count.
+// Units: SI (m, s, kg, N, J).
+#pragma once
+#include "lsgrain/dem/broad_phase.h"
+#include "lsgrain/dem/contact_law.h"
+#include "lsgrain/dem/rigid_body.h"
+#include "lsgrain/dem/shape.h"
+#include "lsgrain/dem/wall.h"
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace lsgrain {
+
+struct SimulationOptions {
+    double dt = 0;                                   ///< s; 0 = 0.2 sqrt(m_min / k_min) (timeStepFactor)
+    double timeStepFactor = 0.2;                     ///< f in dt = f sqrt(m_min / k_min), used when dt = 0
+    Eigen::Vector3d gravity = Eigen::Vector3d::Zero(); ///< m/s^2
+    double friction = 0;                             ///< Coulomb mu between bodies
+    double localDamping = 0;                         ///< Cundall's alpha in [0, 1): F_i -= alpha |F_i| sign(v_i)
+    double globalDamping = 0;                        ///< 1/s: F -= c m v, T -= c I w
+    double skin = 0;                                 ///< broad-phase Verlet skin, m; 0 = 0.1 x smallest bounding radius
+    double nodeMargin = 0;                           ///< per-contact node-list margin, m; 0 = 1 voxel of the finest shape
+    double initialOverlap = 0.05;                    ///< allowed initial overlap / smaller bounding radius
+    double maxOverlap = 0.25;                        ///< blow-up: overlap / smaller bounding radius
+};
+
+/// One touching contact, as the last step saw it (forces on body a, world frame).
+struct ContactRecord {
+    int a = 0, b = 0;              ///< bodies; b < 0 is wall -1-b
+    Eigen::Vector3d point, normal; ///< m; unit, from b towards a
+    Eigen::Vector3d fn, ft;        ///< N, on a
+    double overlap = 0;            ///< deepest node, m
+    int nodes = 0;                 ///< penetrating nodes (both directions)
+    bool sliding = false;
+};
+
+class Simulation {
+public:
+    /// Throws lsgrain::Error for a bad option or an empty shape list.
+    Simulation(std::vector<std::shared_ptr<const Shape>> shapes, std::shared_ptr<const ContactLaw> law,
+               const SimulationOptions& options = {});
+
+    int addBody(const Body& b);   ///< Throws for a bad shape index or non-finite state.
+    int addWall(const Wall& w);   ///< Throws for a non-unit or non-finite normal.
+
+    /// Advances one step. Throws lsgrain::Error on a blow-up (overlap beyond maxOverlap, a node
+    /// deep inside another body, a non-finite state, a contact too stiff for dt), on initial
+    /// overlaps beyond initialOverlap, and for dt above the stability limit 2 sqrt(m_min/k_min).
+    void step();
+    void run(long steps);
+
+    double dt() const { return dt_; }
+    double time() const { return time_; }
+    long steps() const { return steps_; }
+    const std::vector<std::shared_ptr<const Shape>>& shapes() const { return shapes_; }
+    const Shape& shape(int i) const { return *shapes_[std::size_t(i)]; }
+    const std::vector<Body>& bodies() const { return bodies_; }
+    Body& body(int i) { forcesValid_ = false; return bodies_[std::size_t(i)]; }
+    const std::vector<Wall>& walls() const { return walls_; }
+    Wall& wall(int i) { return walls_[std::size_t(i)]; }
+    const std::vector<ContactRecord>& contacts() const { return records_; }
+    const Eigen::Vector3d& force(int i) const { return F_[std::size_t(i)]; }   ///< N, contacts only, last step
+    const Eigen::Vector3d& torque(int i) const { return T_[std::size_t(i)]; }  ///< N m, contacts only
+    double kineticEnergy() const;      ///< J
+    double elasticEnergy() const { return elastic_; }  ///< J, in the contact springs (last step)
+    double potentialEnergy() const;    ///< J, gravity
+    long nodeSamples() const { return samples_; }      ///< node checks in the last force pass
+    long pairChecks() const { return pairs_; }         ///< pairs from the broad phase, last pass
+    std::size_t memoryBytes() const;   ///< bodies, contacts and node lists (not the shapes)
+
+    /// Recomputes the forces now (after the caller changed bodies or walls).
+    void computeForces();
+
+private:
+    struct Contact {
+        int a = 0, b = 0;                          // b < 0: wall -1-b
+        std::vector<std::uint32_t> nearA, nearB;   // nodes that may touch, valid while the motion bound < margin
+        Eigen::Vector3d xa0, xb0;                  // poses when the lists were built
+        Eigen::Quaterniond qa0, qb0;
+        bool nearValid = false;
+        ContactHistory history;
+        ContactGeometry geometry;                  // last evaluation
+        ContactForce force;
+        long samples = 0;
+    };
+    void validateStart();
+    void updateContactList();
+    void evaluate(Contact& c, double dt) const;
+    void forces(double dt);
+    double motion(int body, const Eigen::Vector3d& x0, const Eigen::Quaterniond& q0) const;
+
+    std::vector<std::shared_ptr<const Shape>> shapes_;
+    std::shared_ptr<const ContactLaw> law_;
+    SimulationOptions o_;
+    std::vector<Body> bodies_;
+    std::vector<Wall> walls_;
+    std::vector<Contact> contacts_;
+    std::vector<Eigen::Vector3d> F_, T_;
+    std::vector<ContactRecord> records_;
+    std::vector<Eigen::Vector3d> wallPoint0_, wallNormal0_;
+    std::vector<Pose> poses_;
+    std::vector<double> stiffness_;
+    BroadPhase broad_{1.0};
+    double dt_ = 0, time_ = 0, elastic_ = 0, margin_ = 0;
+    long steps_ = 0, samples_ = 0, pairs_ = 0;
+    bool forcesValid_ = false, started_ = false;
+};
+
+}  // namespace lsgrain
