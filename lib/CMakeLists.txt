@@ -39,6 +39,10 @@ add_library(lsgrain
   lsgrain/dem/contact_geometry.cpp
   lsgrain/dem/contact_law.cpp
   lsgrain/dem/simulation.cpp
+  lsgrain/dem/body_states.cpp
+  lsgrain/dem/vtk_snapshots.cpp
+  lsgrain/io/vtp_file.cpp
+  lsgrain/generate/superellipsoid.cpp
 )
 add_library(lsgrain::lsgrain ALIAS lsgrain)
 target_include_directories(lsgrain PUBLIC

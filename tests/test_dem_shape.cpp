@@ -69,9 +69,9 @@ TEST_CASE("Shape of a sphere: mass, inertia, nodes, bounding radius, sampling", 
     CHECK(rmax < R + 0.1 * dx);
     const double meanA = area / s.nodes().size(), cv = std::sqrt(area2 / s.nodes().size() - meanA * meanA) / meanA;
     std::printf("Shape sphere: node area coefficient of variation %.3f\n", cv);
-    // Poisson-disk Voronoi cells vary by ~15 %, the 32-sample area estimate adds ~18 %: ~0.25 in
-    // all; uniformly random nodes would give ~0.5 (exponential-like cell areas).
-    CHECK(cv < 0.3);
+    // Poisson-disk Voronoi cells (dart throwing) vary by ~15-20 % (0.17 measured with the
+    // restricted-Voronoi areas); uniformly random nodes would give ~0.5 (Poisson-Voronoi cells).
+    CHECK(cv < 0.25);
     CHECK(s.boundingRadius() >= rmax);
     // Trilinear sampling through an accessor: phi = |y| - R and the gradient is radial.
     auto acc = s.grid().getConstUnsafeAccessor();

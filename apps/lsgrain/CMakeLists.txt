@@ -8,6 +8,7 @@ add_executable(lsgrain_cli
   cmd_generate.cpp
   cmd_bench.cpp
   cmd_bench_asperity.cpp
+  cmd_bench_dem.cpp
   cmd_abrade.cpp
   cmd_asperity.cpp
   cmd_study.cpp

@@ -161,6 +161,7 @@ void addBenchCommand(CLI::App& app)
     args->particle.add(*cmd);
     addAbrasionBench(*bench);
     addAsperityBench(*bench);
+    addDemBench(*bench);
     cmd->callback([args] {
         tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::max(1, args->threads));
         const ParticleOptions opts = args->particle.particle;

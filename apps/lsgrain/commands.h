@@ -13,5 +13,6 @@ void addAbradeCommand(CLI::App& app);
 void addAsperityCommand(CLI::App& app);
 void addStudyCommand(CLI::App& app);
 void addAsperityBench(CLI::App& bench);  ///< bench asperity (cmd_bench_asperity.cpp)
+void addDemBench(CLI::App& bench);       ///< bench dem (cmd_bench_dem.cpp)
 
 }  // namespace lsgrain::cli

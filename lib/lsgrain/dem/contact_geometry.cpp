@@ -21,18 +21,21 @@ void addNode(NodeSums& out, double w, double d, const Eigen::Vector3d& n, const 
 
 }  // namespace
 
-void nodesInShape(const Shape& a, const Pose& pa, const Shape& b, const Pose& pb, ShapeAccessor& accB,
-                  const std::vector<std::uint32_t>& idx, NodeWeight weight, const Eigen::Vector3d& c, NodeSums& out)
+long nodesInShape(const Shape& a, const Pose& pa, const Shape& b, const Pose& pb, ShapeAccessor& accB, const NodeList& list,
+                  double moved, NodeWeight weight, const Eigen::Vector3d& c, NodeSums& out)
 {
     const Eigen::Matrix3d T = pb.R.transpose() * pa.R;  // a's body frame -> b's body frame
     const Eigen::Vector3d t = pb.R.transpose() * (pa.x - pb.x);
     const auto& nodes = a.nodes();
     double phi;
     Eigen::Vector3d g;
-    for (const std::uint32_t i : idx) {
-        const SurfaceNode& node = nodes[i];
+    long samples = 0;
+    for (const NearNode& nn : list) {
+        if (nn.gap >= moved) break;
+        const SurfaceNode& node = nodes[nn.index];
         const Eigen::Vector3d y = T * node.x + t;
-        if (!sampleShape(b, accB, y, phi, g)) {
+        ++samples;
+        if (!sampleShape(b, accB, y, phi, g, true)) {
             if (phi < 0) out.deep = true;
             continue;
         }
@@ -41,47 +44,102 @@ void nodesInShape(const Shape& a, const Pose& pa, const Shape& b, const Pose& pb
         if (!(gn > 0)) continue;
         addNode(out, weight == NodeWeight::area ? node.area : 1.0, -phi, pb.R * (g / gn), pa.x + pa.R * node.x, c);
     }
+    return samples;
 }
 
-void nodesInPlane(const Shape& a, const Pose& pa, const Eigen::Vector3d& q, const Eigen::Vector3d& n,
-                  const std::vector<std::uint32_t>& idx, NodeWeight weight, const Eigen::Vector3d& c, NodeSums& out)
+long nodesInPlane(const Shape& a, const Pose& pa, const Eigen::Vector3d& q, const Eigen::Vector3d& n, const NodeList& list,
+                  double moved, NodeWeight weight, const Eigen::Vector3d& c, NodeSums& out)
 {
     const auto& nodes = a.nodes();
-    for (const std::uint32_t i : idx) {
-        const Eigen::Vector3d p = pa.x + pa.R * nodes[i].x;
+    long samples = 0;
+    for (const NearNode& nn : list) {
+        if (nn.gap >= moved) break;
+        const Eigen::Vector3d p = pa.x + pa.R * nodes[nn.index].x;
         const double h = n.dot(p - q);
+        ++samples;
         if (h >= 0) continue;
-        addNode(out, weight == NodeWeight::area ? nodes[i].area : 1.0, -h, n, p, c);
+        addNode(out, weight == NodeWeight::area ? nodes[nn.index].area : 1.0, -h, n, p, c);
     }
+    return samples;
 }
 
-void nearNodesInShape(const Shape& a, const Pose& pa, const Shape& b, const Pose& pb, ShapeAccessor& accB, double margin,
-                      std::vector<std::uint32_t>& out)
+namespace {
+void sortByGap(NodeList& l)
+{
+    std::sort(l.begin(), l.end(), [](const NearNode& x, const NearNode& y) { return x.gap < y.gap || (x.gap == y.gap && x.index < y.index); });
+}
+}  // namespace
+
+long nearNodesInShape(const Shape& a, const Pose& pa, const Shape& b, const Pose& pb, ShapeAccessor& accB, double margin,
+                      NodeList& out)
 {
     out.clear();
+    long samples = 0;
     const Eigen::Matrix3d T = pb.R.transpose() * pa.R;
     const Eigen::Vector3d t = pb.R.transpose() * (pa.x - pb.x);
-    const double reach = b.boundingRadius() + margin;
-    if (t.norm() > reach + a.boundingRadius()) return;
+    const double reach = b.boundingRadius() + margin, band = double(b.grid().background());
+    if (t.norm() > reach + a.boundingRadius()) return 0;
     const auto& nodes = a.nodes();
+    const auto& tree = a.clusters();
     double phi;
     Eigen::Vector3d g;
-    for (std::uint32_t i = 0; i < std::uint32_t(nodes.size()); ++i) {
-        const Eigen::Vector3d y = T * nodes[i].x + t;
-        if (y.squaredNorm() > reach * reach) continue;
-        sampleShape(b, accB, y, phi, g);  // off the band phi is the background: +-(band width) bounds |distance|
-        if (phi < margin) out.push_back(i);
+    int stack[64], top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const NodeCluster& c = tree[std::size_t(stack[--top])];
+        const Eigen::Vector3d yc = T * c.centre + t;
+        if (yc.norm() > reach + c.radius) continue;
+        // phi at the centre bounds the distance of every node of the cluster (phi is a distance in
+        // the band, and off it the background is a lower bound); 1.2: slack for the interpolation.
+        if (1.2 * c.radius + margin < band) {
+            sampleShape(b, accB, yc, phi, g, false);
+            ++samples;
+            if (phi >= margin + 1.2 * c.radius) continue;
+        }
+        if (c.left >= 0) {
+            stack[top++] = c.left;
+            stack[top++] = c.right;
+            continue;
+        }
+        for (std::uint32_t i = c.begin; i < c.end; ++i) {
+            const Eigen::Vector3d y = T * nodes[i].x + t;
+            if (y.squaredNorm() > reach * reach) continue;
+            sampleShape(b, accB, y, phi, g, false);  // off the band phi is the background: +-(band width) bounds |distance|
+            ++samples;
+            if (phi < margin) out.push_back({i, float(phi)});
+        }
     }
+    sortByGap(out);
+    return samples;
 }
 
-void nearNodesToPlane(const Shape& a, const Pose& pa, const Eigen::Vector3d& q, const Eigen::Vector3d& n, double margin,
-                      std::vector<std::uint32_t>& out)
+long nearNodesToPlane(const Shape& a, const Pose& pa, const Eigen::Vector3d& q, const Eigen::Vector3d& n, double margin,
+                      NodeList& out)
 {
     out.clear();
-    if (n.dot(pa.x - q) > a.boundingRadius() + margin) return;
+    long samples = 0;
+    if (n.dot(pa.x - q) > a.boundingRadius() + margin) return 0;
     const auto& nodes = a.nodes();
-    for (std::uint32_t i = 0; i < std::uint32_t(nodes.size()); ++i)
-        if (n.dot(pa.x + pa.R * nodes[i].x - q) < margin) out.push_back(i);
+    const auto& tree = a.clusters();
+    int stack[64], top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const NodeCluster& c = tree[std::size_t(stack[--top])];
+        ++samples;
+        if (n.dot(pa.x + pa.R * c.centre - q) >= margin + c.radius) continue;
+        if (c.left >= 0) {
+            stack[top++] = c.left;
+            stack[top++] = c.right;
+            continue;
+        }
+        samples += long(c.end - c.begin);
+        for (std::uint32_t i = c.begin; i < c.end; ++i) {
+            const double h = n.dot(pa.x + pa.R * nodes[i].x - q);
+            if (h < margin) out.push_back({i, float(h)});
+        }
+    }
+    sortByGap(out);
+    return samples;
 }
 
 ContactGeometry combinePair(const NodeSums& ab, const NodeSums& ba, const Eigen::Vector3d& c)

@@ -48,21 +48,31 @@ struct ContactGeometry {
     bool touching() const { return count > 0; }
 };
 
-/// Nodes `idx` of shape a (pose pa) against shape b (pose pb): accumulates into `out`.
-void nodesInShape(const Shape& a, const Pose& pa, const Shape& b, const Pose& pb, ShapeAccessor& accB,
-                  const std::vector<std::uint32_t>& idx, NodeWeight weight, const Eigen::Vector3d& c, NodeSums& out);
-/// Nodes `idx` of shape a against the half-space behind the plane through q with unit normal n
-/// (the free side is n·(x - q) > 0).
-void nodesInPlane(const Shape& a, const Pose& pa, const Eigen::Vector3d& q, const Eigen::Vector3d& n,
-                  const std::vector<std::uint32_t>& idx, NodeWeight weight, const Eigen::Vector3d& c, NodeSums& out);
+/// A node that may touch, with its gap (m, phi or plane distance) when the list was built.
+struct NearNode {
+    std::uint32_t index = 0;
+    float gap = 0;
+};
+/// Sorted by gap: a node whose gap exceeds the relative motion since the build cannot touch yet.
+using NodeList = std::vector<NearNode>;
+
+/// Nodes of `list` with gap < `moved` (m, a bound on the relative motion since the list was built)
+/// of shape a (pose pa) against shape b (pose pb): accumulates into `out`. Returns the samples made.
+long nodesInShape(const Shape& a, const Pose& pa, const Shape& b, const Pose& pb, ShapeAccessor& accB, const NodeList& list,
+                  double moved, NodeWeight weight, const Eigen::Vector3d& c, NodeSums& out);
+/// The same against the half-space behind the plane through q with unit normal n (the free side
+/// is n·(x - q) > 0).
+long nodesInPlane(const Shape& a, const Pose& pa, const Eigen::Vector3d& q, const Eigen::Vector3d& n, const NodeList& list,
+                  double moved, NodeWeight weight, const Eigen::Vector3d& c, NodeSums& out);
 
 /// Nodes of a that may come within `margin` (m) of b's surface: those inside b's bounding sphere
 /// grown by margin whose sampled phi (a lower bound of the distance, also off the band) is below it.
-void nearNodesInShape(const Shape& a, const Pose& pa, const Shape& b, const Pose& pb, ShapeAccessor& accB,
-                      double margin, std::vector<std::uint32_t>& out);
-/// Nodes of a within `margin` of the plane (or behind it).
-void nearNodesToPlane(const Shape& a, const Pose& pa, const Eigen::Vector3d& q, const Eigen::Vector3d& n, double margin,
-                      std::vector<std::uint32_t>& out);
+/// Whole clusters (Shape::clusters) are skipped by one sample at their centre. Returns the samples made.
+long nearNodesInShape(const Shape& a, const Pose& pa, const Shape& b, const Pose& pb, ShapeAccessor& accB,
+                      double margin, NodeList& out);
+/// Nodes of a within `margin` of the plane (or behind it). Returns the cluster and node tests made.
+long nearNodesToPlane(const Shape& a, const Pose& pa, const Eigen::Vector3d& q, const Eigen::Vector3d& n, double margin,
+                      NodeList& out);
 
 /// The symmetric rule: the average of "a's nodes in b" and "b's nodes in a" as the push on a.
 /// Exact under swapping a and b (each field flips sign bit-exactly).

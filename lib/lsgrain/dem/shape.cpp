@@ -107,6 +107,31 @@ std::vector<SurfaceNode> sampleNodes(const Mesh& m, int target, unsigned seed)
     return nodes;
 }
 
+/// Median-split tree over nodes[begin, end), reordering them; returns the cluster index.
+int buildClusters(std::vector<SurfaceNode>& nodes, std::uint32_t begin, std::uint32_t end, std::vector<NodeCluster>& out)
+{
+    const int id = int(out.size());
+    out.emplace_back();
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo, mean = Eigen::Vector3d::Zero();
+    for (std::uint32_t i = begin; i < end; ++i) lo = lo.cwiseMin(nodes[i].x), hi = hi.cwiseMax(nodes[i].x), mean += nodes[i].x;
+    mean /= double(end - begin);
+    double r = 0;
+    for (std::uint32_t i = begin; i < end; ++i) r = std::max(r, (nodes[i].x - mean).norm());
+    NodeCluster c;
+    c.centre = mean, c.radius = r, c.begin = begin, c.end = end;
+    if (end - begin > 8) {
+        int axis;
+        (hi - lo).maxCoeff(&axis);
+        const std::uint32_t mid = begin + (end - begin) / 2;
+        std::nth_element(nodes.begin() + begin, nodes.begin() + mid, nodes.begin() + end,
+                         [axis](const SurfaceNode& a, const SurfaceNode& b) { return a.x[axis] < b.x[axis]; });
+        c.left = buildClusters(nodes, begin, mid, out);
+        c.right = buildClusters(nodes, mid, end, out);
+    }
+    out[std::size_t(id)] = c;
+    return id;
+}
+
 }  // namespace
 
 void validate(const ShapeOptions& o)
@@ -130,6 +155,7 @@ Shape Shape::fromLevelSet(const openvdb::FloatGrid& grid, const ShapeOptions& o)
     Mesh surface = levelSetToMesh(grid);
     for (auto& v : surface.vertices) v = s.R_.transpose() * (v - s.c_);  // into the body frame
     s.nodes_ = sampleNodes(surface, o.nodes, o.seed);
+    buildClusters(s.nodes_, 0, std::uint32_t(s.nodes_.size()), s.clusters_);
     for (const auto& n : s.nodes_) s.radius_ = std::max(s.radius_, n.x.norm());
     s.radius_ += grid.voxelSize()[0];  // the nodes lie on the mesh, within a voxel of the zero level
     s.dx_ = grid.voxelSize()[0];
@@ -143,21 +169,36 @@ Shape Shape::fromLevelSet(const openvdb::FloatGrid& grid, const ShapeOptions& o)
     return s;
 }
 
-bool sampleShape(const Shape& shape, ShapeAccessor& acc, const Eigen::Vector3d& y, double& phi, Eigen::Vector3d& gradient)
+bool sampleShape(const Shape& shape, ShapeAccessor& acc, const Eigen::Vector3d& y, double& phi, Eigen::Vector3d& gradient,
+                 bool insideOnly)
 {
     const Eigen::Vector3d ijk = shape.indexMatrix() * y + shape.indexOffset();
     const openvdb::Coord c0(int(std::floor(ijk.x())), int(std::floor(ijk.y())), int(std::floor(ijk.z())));
     const double fx = ijk.x() - c0.x(), fy = ijk.y() - c0.y(), fz = ijk.z() - c0.z();
     double v[2][2][2];
     bool active = false;
-    for (int i = 0; i < 2; ++i)
-        for (int j = 0; j < 2; ++j)
-            for (int k = 0; k < 2; ++k) {
-                const openvdb::Coord c = c0.offsetBy(i, j, k);
-                float value;
-                active |= acc.probeValue(c, value);
-                v[i][j][k] = value;
-            }
+    const int lx = c0.x() & 7, ly = c0.y() & 7, lz = c0.z() & 7;
+    const openvdb::FloatTree::LeafNodeType* leaf = (lx < 7 && ly < 7 && lz < 7) ? acc.probeConstLeaf(c0) : nullptr;
+    if (leaf) {  // the 8 corners in one leaf (2/3 of the time): read its buffer directly
+        const float* data = leaf->buffer().data();
+        const auto& mask = leaf->getValueMask();
+        const openvdb::Index o0 = openvdb::Index((lx << 6) | (ly << 3) | lz);
+        for (int i = 0; i < 2; ++i)
+            for (int j = 0; j < 2; ++j)
+                for (int k = 0; k < 2; ++k) {
+                    const openvdb::Index o = o0 + openvdb::Index((i << 6) | (j << 3) | k);
+                    v[i][j][k] = data[o];
+                    active |= mask.isOn(o);
+                }
+    } else {
+        for (int i = 0; i < 2; ++i)
+            for (int j = 0; j < 2; ++j)
+                for (int k = 0; k < 2; ++k) {
+                    float value;
+                    active |= acc.probeValue(c0.offsetBy(i, j, k), value);
+                    v[i][j][k] = value;
+                }
+    }
     if (!active) {  // outside the band: the background value (+ outside, - inside), no gradient
         phi = v[0][0][0];
         gradient.setZero();
@@ -172,6 +213,7 @@ bool sampleShape(const Shape& shape, ShapeAccessor& acc, const Eigen::Vector3d& 
         }
     const double e0 = lerp(e[0][0], e[0][1], fy), e1 = lerp(e[1][0], e[1][1], fy);
     phi = lerp(e0, e1, fx);
+    if (insideOnly && phi >= 0) return true;
     const Eigen::Vector3d gIndex(e1 - e0, lerp(e[0][1] - e[0][0], e[1][1] - e[1][0], fx),
                                  lerp(lerp(dz[0][0], dz[0][1], fy), lerp(dz[1][0], dz[1][1], fy), fx));
     gradient = shape.indexMatrix().transpose() * gIndex;  // chain rule: index -> body frame

@@ -6,6 +6,7 @@
 #pragma once
 #include <Eigen/Core>
 #include <openvdb/openvdb.h>
+#include <cstdint>
 #include <vector>
 
 namespace lsgrain {
@@ -13,6 +14,14 @@ namespace lsgrain {
 struct SurfaceNode {
     Eigen::Vector3d x;  ///< body frame, m
     double area = 0;    ///< m^2; the nodes' areas sum to the surface area
+};
+
+/// A bounding sphere over the nodes [begin, end) (body frame); children -1 at a leaf (<= 8 nodes).
+struct NodeCluster {
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    double radius = 0;  ///< m
+    std::uint32_t begin = 0, end = 0;
+    int left = -1, right = -1;
 };
 
 struct ShapeOptions {
@@ -34,6 +43,9 @@ public:
     const Eigen::Vector3d& principalInertia() const { return inertia_; } ///< kg m^2 about body x, y, z (ascending)
     double boundingRadius() const { return radius_; }                    ///< m, about the centroid
     const std::vector<SurfaceNode>& nodes() const { return nodes_; }
+    /// A bounding-sphere tree over the nodes (root first; the nodes are stored in its leaf order),
+    /// so that contact queries skip whole clusters.
+    const std::vector<NodeCluster>& clusters() const { return clusters_; }
     const Eigen::Matrix3d& rotation() const { return R_; }  ///< grid world x = centre + rotation * y
     const Eigen::Vector3d& centre() const { return c_; }    ///< m, the centroid in grid world
     const openvdb::FloatGrid& grid() const { return *grid_; }
@@ -50,6 +62,7 @@ private:
     Eigen::Vector3d c_ = Eigen::Vector3d::Zero(), inertia_ = Eigen::Vector3d::Zero();
     double mass_ = 0, volume_ = 0, radius_ = 0;
     std::vector<SurfaceNode> nodes_;
+    std::vector<NodeCluster> clusters_;
 };
 
 /// Level-set value (m) and gradient (body frame) of `shape` at body-frame point y, by trilinear
@@ -57,7 +70,8 @@ private:
 /// copy; the accessor is the unregistered kind, cheap to make per task). Returns false where none of
 /// the 8 voxels is in the narrow band (phi is then the background value, +-band width: a bound).
 using ShapeAccessor = openvdb::FloatGrid::ConstUnsafeAccessor;
-bool sampleShape(const Shape& shape, ShapeAccessor& acc, const Eigen::Vector3d& y, double& phi,
-                 Eigen::Vector3d& gradient);
+/// insideOnly: compute the gradient only where phi < 0 (else it is left unset).
+bool sampleShape(const Shape& shape, ShapeAccessor& acc, const Eigen::Vector3d& y, double& phi, Eigen::Vector3d& gradient,
+                 bool insideOnly = false);
 
 }  // namespace lsgrain

@@ -119,6 +119,7 @@ void Simulation::evaluate(Contact& c, double dt) const
     const Pose& pa = poses_[std::size_t(c.a)];
     const NodeWeight weight = law_->weight();
     c.samples = 0;
+    c.rebuilds = 0;
     Eigen::Vector3d vRel;
     double mEff, mu;
     if (c.b >= 0) {
@@ -126,17 +127,20 @@ void Simulation::evaluate(Contact& c, double dt) const
         const Shape& sb = shape(B.shape);
         const Pose& pb = poses_[std::size_t(c.b)];
         ShapeAccessor accA(sa.grid().tree()), accB(sb.grid().tree());
-        if (!c.nearValid || motion(c.a, c.xa0, c.qa0) + motion(c.b, c.xb0, c.qb0) > 0.9 * margin_) {
-            nearNodesInShape(sa, pa, sb, pb, accB, margin_, c.nearA);
-            nearNodesInShape(sb, pb, sa, pa, accA, margin_, c.nearB);
+        double moved = c.nearValid ? motion(c.a, c.xa0, c.qa0) + motion(c.b, c.xb0, c.qb0) : 1e300;
+        if (moved > 0.9 * margin_) {
+            c.samples += nearNodesInShape(sa, pa, sb, pb, accB, margin_, c.nearA);
+            c.samples += nearNodesInShape(sb, pb, sa, pa, accA, margin_, c.nearB);
             c.xa0 = A.x, c.qa0 = A.q, c.xb0 = B.x, c.qb0 = B.q, c.nearValid = true;
-            c.samples += long(sa.nodes().size() + sb.nodes().size());
+            ++c.rebuilds;
+            moved = 0;
         }
+        // phi changes no faster than the motion (1.2: slack for the trilinear interpolant's slope)
+        const double reach = 1.2 * moved + 1e-12 * margin_;
         const Eigen::Vector3d centre = 0.5 * (A.x + B.x);
         NodeSums ab, ba;
-        nodesInShape(sa, pa, sb, pb, accB, c.nearA, weight, centre, ab);
-        nodesInShape(sb, pb, sa, pa, accA, c.nearB, weight, centre, ba);
-        c.samples += long(c.nearA.size() + c.nearB.size());
+        c.samples += nodesInShape(sa, pa, sb, pb, accB, c.nearA, reach, weight, centre, ab);
+        c.samples += nodesInShape(sb, pb, sa, pa, accA, c.nearB, reach, weight, centre, ba);
         c.geometry = combinePair(ab, ba, centre);
         const Eigen::Vector3d& p = c.geometry.point;
         vRel = A.v + A.w.cross(p - A.x) - (B.v + B.w.cross(p - B.x));
@@ -145,14 +149,15 @@ void Simulation::evaluate(Contact& c, double dt) const
     } else {
         const Wall& w = walls_[std::size_t(-1 - c.b)];
         const Eigen::Vector3d q0 = c.nearValid ? c.xb0 : w.point;
-        if (!c.nearValid || motion(c.a, c.xa0, c.qa0) + std::abs(w.normal.dot(w.point - q0)) > 0.9 * margin_) {
-            nearNodesToPlane(sa, pa, w.point, w.normal, margin_, c.nearA);
+        double moved = c.nearValid ? motion(c.a, c.xa0, c.qa0) + std::abs(w.normal.dot(w.point - q0)) : 1e300;
+        if (moved > 0.9 * margin_) {
+            c.samples += nearNodesToPlane(sa, pa, w.point, w.normal, margin_, c.nearA);
             c.xa0 = A.x, c.qa0 = A.q, c.xb0 = w.point, c.nearValid = true;
-            c.samples += long(sa.nodes().size());
+            ++c.rebuilds;
+            moved = 0;
         }
         NodeSums s;
-        nodesInPlane(sa, pa, w.point, w.normal, c.nearA, weight, A.x, s);
-        c.samples += long(c.nearA.size());
+        c.samples += nodesInPlane(sa, pa, w.point, w.normal, c.nearA, 1.0000001 * moved + 1e-12 * margin_, weight, A.x, s);
         c.geometry = fromOneSide(s, A.x);
         vRel = A.v + A.w.cross(c.geometry.point - A.x) - w.velocity;
         mEff = sa.mass();
@@ -187,9 +192,11 @@ void Simulation::forces(double dt)
     records_.clear();
     elastic_ = 0;
     samples_ = 0;
+    nodeListBuilds_ = 0;
     pairs_ = long(contacts_.size());
     for (const Contact& c : contacts_) {
         samples_ += c.samples;
+        nodeListBuilds_ += c.rebuilds;
         const ContactGeometry& g = c.geometry;
         if (!g.touching()) continue;
         const Shape& sa = shape(bodies_[std::size_t(c.a)].shape);
@@ -288,7 +295,7 @@ std::size_t Simulation::memoryBytes() const
     std::size_t n = bodies_.capacity() * sizeof(Body) + (F_.capacity() + T_.capacity()) * sizeof(Eigen::Vector3d) +
                     poses_.capacity() * sizeof(Pose) + stiffness_.capacity() * sizeof(double) +
                     records_.capacity() * sizeof(ContactRecord) + contacts_.capacity() * sizeof(Contact);
-    for (const Contact& c : contacts_) n += (c.nearA.capacity() + c.nearB.capacity()) * sizeof(std::uint32_t);
+    for (const Contact& c : contacts_) n += (c.nearA.capacity() + c.nearB.capacity()) * sizeof(NearNode);
     return n;
 }
 

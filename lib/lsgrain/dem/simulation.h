@@ -73,6 +73,7 @@ public:
     double potentialEnergy() const;    ///< J, gravity
     long nodeSamples() const { return samples_; }      ///< node checks in the last force pass
     long pairChecks() const { return pairs_; }         ///< pairs from the broad phase, last pass
+    long nodeListBuilds() const { return nodeListBuilds_; } ///< contacts whose node lists were rebuilt, last pass
     std::size_t memoryBytes() const;   ///< bodies, contacts and node lists (not the shapes)
 
     /// Recomputes the forces now (after the caller changed bodies or walls).
@@ -81,7 +82,7 @@ public:
 private:
     struct Contact {
         int a = 0, b = 0;                          // b < 0: wall -1-b
-        std::vector<std::uint32_t> nearA, nearB;   // nodes that may touch, valid while the motion bound < margin
+        NodeList nearA, nearB;                     // nodes that may touch, valid while the motion bound < margin
         Eigen::Vector3d xa0, xb0;                  // poses when the lists were built
         Eigen::Quaterniond qa0, qb0;
         bool nearValid = false;
@@ -89,6 +90,7 @@ private:
         ContactGeometry geometry;                  // last evaluation
         ContactForce force;
         long samples = 0;
+        int rebuilds = 0;
     };
     void validateStart();
     void updateContactList();
@@ -109,7 +111,7 @@ private:
     std::vector<double> stiffness_;
     BroadPhase broad_{1.0};
     double dt_ = 0, time_ = 0, elastic_ = 0, margin_ = 0;
-    long steps_ = 0, samples_ = 0, pairs_ = 0;
+    long steps_ = 0, samples_ = 0, pairs_ = 0, nodeListBuilds_ = 0;
     bool forcesValid_ = false, started_ = false;
 };
 

@@ -1,0 +1,128 @@
+#include "lsgrain/dem/vtk_snapshots.h"
+
+#include "lsgrain/error.h"
+#include "lsgrain/io/vtp_file.h"
+#include "lsgrain/levelset/to_mesh.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+namespace lsgrain {
+
+VtkSnapshots::VtkSnapshots(std::string dir, const std::vector<std::shared_ptr<const Shape>>& shapes) : dir_(std::move(dir))
+{
+    std::error_code ec;
+    std::filesystem::create_directories(dir_, ec);
+    if (ec || !std::filesystem::is_directory(dir_)) throw Error(dir_ + ": cannot create the snapshot folder");
+    for (const auto& s : shapes) {
+        Mesh m = levelSetToMesh(s->grid());
+        for (auto& v : m.vertices) v = s->rotation().transpose() * (v - s->centre());
+        meshes_.push_back(std::move(m));
+    }
+}
+
+void VtkSnapshots::write(const Simulation& sim)
+{
+    char name[32];
+    std::snprintf(name, sizeof name, "%06d.vtp", count());
+    // Bodies.
+    {
+        std::vector<double> xyz, vel;
+        std::vector<std::int64_t> conn, offs;
+        std::vector<std::int32_t> body, shape;
+        for (std::size_t i = 0; i < sim.bodies().size(); ++i) {
+            const Body& b = sim.bodies()[i];
+            const Mesh& m = meshes_[std::size_t(b.shape)];
+            const Eigen::Matrix3d R = b.q.toRotationMatrix();
+            const std::int64_t base = std::int64_t(xyz.size() / 3);
+            for (const auto& v : m.vertices) {
+                const Eigen::Vector3d x = b.x + R * v, u = b.v + b.w.cross(x - b.x);
+                xyz.insert(xyz.end(), {x.x(), x.y(), x.z()});
+                vel.insert(vel.end(), {u.x(), u.y(), u.z()});
+            }
+            for (const auto& t : m.triangles) {
+                conn.insert(conn.end(), {base + t[0], base + t[1], base + t[2]});
+                offs.push_back(std::int64_t(conn.size()));
+                body.push_back(std::int32_t(i));
+                shape.push_back(b.shape);
+            }
+        }
+        VtpFile f;
+        f.points(std::move(xyz));
+        f.polys(std::move(conn), std::move(offs));
+        f.pointData("velocity_m_per_s", std::move(vel), 3);
+        f.cellData("body", std::move(body));
+        f.cellData("shape", std::move(shape));
+        f.write(dir_ + "/bodies_" + name);
+    }
+    // Contacts.
+    {
+        std::vector<double> xyz, fn, ft, ov;
+        std::vector<std::int64_t> conn, offs;
+        std::vector<std::int32_t> sliding;
+        for (const ContactRecord& c : sim.contacts()) {
+            const std::int64_t base = std::int64_t(xyz.size() / 3);
+            const Eigen::Vector3d& a = sim.bodies()[std::size_t(c.a)].x;
+            xyz.insert(xyz.end(), {a.x(), a.y(), a.z(), c.point.x(), c.point.y(), c.point.z()});
+            conn.insert(conn.end(), {base, base + 1});
+            if (c.b >= 0) {
+                const Eigen::Vector3d& b = sim.bodies()[std::size_t(c.b)].x;
+                xyz.insert(xyz.end(), {b.x(), b.y(), b.z()});
+                conn.push_back(base + 2);
+            }
+            offs.push_back(std::int64_t(conn.size()));
+            fn.push_back(c.fn.norm()), ft.push_back(c.ft.norm()), ov.push_back(c.overlap), sliding.push_back(c.sliding);
+        }
+        VtpFile f;
+        f.points(std::move(xyz));
+        f.lines(std::move(conn), std::move(offs));
+        f.cellData("normal_force_N", std::move(fn));
+        f.cellData("tangential_force_N", std::move(ft));
+        f.cellData("overlap_m", std::move(ov));
+        f.cellData("sliding", std::move(sliding));
+        f.write(dir_ + "/contacts_" + name);
+    }
+    // Walls.
+    {
+        Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo, mid = Eigen::Vector3d::Zero();
+        for (const Body& b : sim.bodies()) {
+            const double r = sim.shape(b.shape).boundingRadius();
+            lo = lo.cwiseMin(b.x - Eigen::Vector3d::Constant(r)), hi = hi.cwiseMax(b.x + Eigen::Vector3d::Constant(r));
+        }
+        if (!sim.bodies().empty()) mid = 0.5 * (lo + hi);
+        const double extent = sim.bodies().empty() ? 1.0 : (hi - lo).maxCoeff();
+        std::vector<double> xyz, stress;
+        std::vector<std::int64_t> conn, offs;
+        for (const Wall& w : sim.walls()) {
+            const double side = w.area > 0 ? std::sqrt(w.area) : 1.2 * extent;
+            const Eigen::Vector3d c = mid - w.normal * w.normal.dot(mid - w.point);
+            const Eigen::Vector3d u = w.normal.unitOrthogonal(), v = w.normal.cross(u);
+            const std::int64_t base = std::int64_t(xyz.size() / 3);
+            for (const auto& [s, t] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
+                const Eigen::Vector3d p = c + 0.5 * side * (s * u + t * v);
+                xyz.insert(xyz.end(), {p.x(), p.y(), p.z()});
+            }
+            conn.insert(conn.end(), {base, base + 1, base + 2, base + 3});
+            offs.push_back(std::int64_t(conn.size()));
+            stress.push_back(w.stress());
+        }
+        VtpFile f;
+        f.points(std::move(xyz));
+        f.polys(std::move(conn), std::move(offs));
+        f.cellData("normal_stress_Pa", std::move(stress));
+        f.write(dir_ + "/walls_" + name);
+    }
+    times_.push_back(sim.time());
+    for (const char* kind : {"bodies", "contacts", "walls"}) {
+        std::vector<std::pair<double, std::string>> entries;
+        for (std::size_t k = 0; k < times_.size(); ++k) {
+            char file[48];
+            std::snprintf(file, sizeof file, "%s_%06zu.vtp", kind, k);
+            entries.emplace_back(times_[k], file);
+        }
+        writePvd(dir_ + "/" + kind + ".pvd", entries);
+    }
+}
+
+}  // namespace lsgrain

@@ -1,0 +1,32 @@
+// VtkSnapshots: LS-DEM states for ParaView (issue 5, item 8). Each write() adds, in `dir`:
+//  bodies_NNNNNN.vtp   every body's surface mesh placed in world space (cell data: body, shape;
+//                      point data: velocity, m/s),
+//  contacts_NNNNNN.vtp one polyline per contact, centroid a -> contact point -> centroid b (or the
+//                      point on a wall), cell data |f_n|, |f_t| (N), overlap (m), sliding (0/1),
+//  walls_NNNNNN.vtp    each wall as a square (side sqrt(area), or the box of the bodies), cell
+//                      data normal stress (Pa),
+// and rewrites bodies.pvd, contacts.pvd and walls.pvd (times in s). Every file is atomic.
+#pragma once
+#include "lsgrain/dem/simulation.h"
+#include "lsgrain/mesh/mesh.h"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace lsgrain {
+
+class VtkSnapshots {
+public:
+    /// Meshes each shape's zero level once (in its body frame). Throws for an unwritable dir.
+    VtkSnapshots(std::string dir, const std::vector<std::shared_ptr<const Shape>>& shapes);
+    void write(const Simulation& sim);
+    int count() const { return int(times_.size()); }
+
+private:
+    std::string dir_;
+    std::vector<Mesh> meshes_;
+    std::vector<double> times_;
+};
+
+}  // namespace lsgrain

@@ -1,0 +1,40 @@
+// VtpFile: a VTK XML PolyData file (.vtp, ParaView) with raw appended binary arrays, and the .pvd
+// collection that lists a time series of them. Written atomically (io/atomic_file.h).
+#pragma once
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace lsgrain {
+
+class VtpFile {
+public:
+    /// Points (x, y, z), m.
+    void points(std::vector<double> xyz) { points_ = std::move(xyz); }
+    /// Polygons or lines given by VTK connectivity and offsets (end index of each cell).
+    void polys(std::vector<std::int64_t> connectivity, std::vector<std::int64_t> offsets);
+    void lines(std::vector<std::int64_t> connectivity, std::vector<std::int64_t> offsets);
+    /// A named per-point or per-cell array (Float64 or Int32), `components` values per entry.
+    void pointData(const std::string& name, std::vector<double> values, int components = 1);
+    void cellData(const std::string& name, std::vector<double> values, int components = 1);
+    void cellData(const std::string& name, std::vector<std::int32_t> values);
+    /// Throws lsgrain::Error when the file cannot be written.
+    void write(const std::string& path) const;
+
+private:
+    struct Array {
+        std::string section, name, type;
+        int components = 1;
+        std::vector<char> bytes;
+    };
+    std::vector<double> points_;
+    std::vector<std::int64_t> conn_, offs_;
+    bool lines_ = false;
+    std::vector<Array> arrays_;
+};
+
+/// Writes the .pvd collection (timestep s, file relative to the .pvd) atomically.
+void writePvd(const std::string& path, const std::vector<std::pair<double, std::string>>& entries);
+
+}  // namespace lsgrain

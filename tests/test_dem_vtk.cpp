@@ -1,0 +1,134 @@
+// VTK snapshots (dem/vtk_snapshots.h): the .vtp files parse back to the bodies' world-space
+// meshes and the contacts, by an independent reader written here, and by VTK's own XML reader
+// (python3-vtk9) when it is installed.
+#include "dem_support.h"
+#include "lsgrain/dem/vtk_snapshots.h"
+
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+
+using namespace lsgrain;
+
+namespace {
+
+/// Minimal reader of our appended-raw .vtp: arrays by name (as doubles), piece counts.
+struct Vtp {
+    std::map<std::string, std::vector<double>> arrays;
+    long points = 0, polys = 0, lines = 0;
+};
+
+Vtp readVtp(const std::string& path)
+{
+    std::ifstream f(path, std::ios::binary);
+    const std::string all((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    const std::size_t start = all.find("<AppendedData encoding=\"raw\">");
+    REQUIRE(start != std::string::npos);
+    const std::size_t data = all.find('_', start) + 1;
+    const std::string header = all.substr(0, start);
+    Vtp v;
+    std::smatch m;
+    REQUIRE(std::regex_search(header, m, std::regex("NumberOfPoints=\"(\\d+)\".*NumberOfLines=\"(\\d+)\".*NumberOfPolys=\"(\\d+)\"")));
+    v.points = std::stol(m[1]), v.lines = std::stol(m[2]), v.polys = std::stol(m[3]);
+    const std::regex tag("type=\"(\\w+)\" Name=\"(\\w+)\" NumberOfComponents=\"\\d+\" format=\"appended\" offset=\"(\\d+)\"");
+    for (auto it = std::sregex_iterator(header.begin(), header.end(), tag); it != std::sregex_iterator(); ++it) {
+        const std::string type = (*it)[1], name = (*it)[2];
+        const std::size_t off = data + std::stoul((*it)[3]);
+        std::uint64_t bytes;
+        std::memcpy(&bytes, all.data() + off, 8);
+        std::vector<double> out;
+        const char* p = all.data() + off + 8;
+        const std::size_t size = type == "Int32" ? 4 : 8;
+        for (std::size_t k = 0; k < bytes / size; ++k) {
+            if (type == "Float64") out.push_back(reinterpret_cast<const double*>(p)[k]);
+            else if (type == "Int64") out.push_back(double(reinterpret_cast<const std::int64_t*>(p)[k]));
+            else out.push_back(double(reinterpret_cast<const std::int32_t*>(p)[k]));
+        }
+        v.arrays[name] = out;
+    }
+    return v;
+}
+
+}  // namespace
+
+TEST_CASE("VTK snapshots: bodies in world space, contacts as lines with forces, a .pvd time series", "[dem]")
+{
+    const double R = 0.01;
+    const auto s = test::shapeOf(*test::sphereGrid(R), 500);
+    SimulationOptions o;
+    o.dt = 1e-6;
+    o.initialOverlap = 0.2;
+    Simulation sim({s}, std::make_shared<LinearContactLaw>(LinearLawParams{}), o);
+    Body a, b;
+    a.x = Eigen::Vector3d(0.1, 0.2, R - 1e-4);  // resting 0.1 mm into the floor
+    b.x = a.x + Eigen::Vector3d(2 * R - 2e-4, 0, 0);
+    b.q = Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitY()));
+    b.v = Eigen::Vector3d(0.5, 0, 0);
+    sim.addBody(a), sim.addBody(b);
+    Wall w;
+    w.area = 0.04;
+    sim.addWall(w);
+    sim.computeForces();
+    const auto dir = std::filesystem::temp_directory_path() / "lsgrain-test-vtk";
+    std::filesystem::remove_all(dir);
+    VtkSnapshots out(dir.string(), sim.shapes());
+    out.write(sim);
+    sim.run(10);
+    out.write(sim);
+
+    const Vtp bodies = readVtp((dir / "bodies_000001.vtp").string());
+    const auto& P = bodies.arrays.at("points");
+    REQUIRE(P.size() == std::size_t(3 * bodies.points));
+    REQUIRE(bodies.arrays.at("body").size() == std::size_t(bodies.polys));
+    // Each body's vertices lie on its sphere (the mesh of the zero level, within 0.1 voxel).
+    double worst = 0;
+    const long half = bodies.points / 2;
+    for (long k = 0; k < bodies.points; ++k) {
+        const Eigen::Vector3d x(P[3 * k], P[3 * k + 1], P[3 * k + 2]);
+        worst = std::max(worst, std::abs((x - sim.bodies()[k < half ? 0 : 1].x).norm() - R));
+    }
+    CHECK(worst < 0.1 * R / 25);
+    // The second body's velocity field is v + w x r at its vertices.
+    const long k = bodies.points - 1;
+    const Body& last = sim.bodies()[1];
+    const Eigen::Vector3d u = last.v + last.w.cross(Eigen::Vector3d(P[3 * k], P[3 * k + 1], P[3 * k + 2]) - last.x);
+    for (int c = 0; c < 3; ++c) CHECK(bodies.arrays.at("velocity_m_per_s")[std::size_t(3 * k + c)] == Approx(u[c]).margin(1e-12));
+
+    const Vtp contacts = readVtp((dir / "contacts_000001.vtp").string());
+    REQUIRE(contacts.lines == long(sim.contacts().size()));
+    REQUIRE(contacts.lines == 3);  // a-floor, b-floor, a-b
+    for (std::size_t k = 0; k < sim.contacts().size(); ++k)
+        CHECK(contacts.arrays.at("normal_force_N")[k] == Approx(sim.contacts()[k].fn.norm()));
+    const Vtp walls = readVtp((dir / "walls_000001.vtp").string());
+    CHECK(walls.polys == 1);
+    CHECK(walls.arrays.at("normal_stress_Pa")[0] == Approx(sim.walls()[0].stress()));
+    CHECK(sim.walls()[0].stress() > 0);
+
+    std::ifstream pvd(dir / "contacts.pvd");
+    const std::string text((std::istreambuf_iterator<char>(pvd)), std::istreambuf_iterator<char>());
+    CHECK(text.find("file=\"contacts_000000.vtp\"") != std::string::npos);
+    CHECK(text.find("file=\"contacts_000001.vtp\"") != std::string::npos);
+
+    // VTK's own reader, where installed.
+    if (std::system("/usr/bin/python3 -c 'import vtk' >/dev/null 2>&1") == 0) {
+        auto vtkReads = [&](const std::string& file, long points, long cells, bool lines) {
+            const std::string py = "/usr/bin/python3 -c \"import vtk,sys\nr=vtk.vtkXMLPolyDataReader()\nr.SetFileName('" +
+                                   (dir / file).string() + "')\nr.Update()\no=r.GetOutput()\nsys.exit(0 if o.GetNumberOfPoints()==" +
+                                   std::to_string(points) + " and o.GetNumberOf" + (lines ? "Lines" : "Polys") + "()==" +
+                                   std::to_string(cells) + " else 1)\"";
+            return std::system(py.c_str()) == 0;
+        };
+        CHECK(vtkReads("contacts_000001.vtp", contacts.points, contacts.lines, true));
+        CHECK(vtkReads("bodies_000001.vtp", bodies.points, bodies.polys, false));
+        std::printf("VTK snapshots: python3-vtk read %ld points, %ld triangles\n", bodies.points, bodies.polys);
+    } else {
+        std::printf("VTK snapshots: python3-vtk not installed, VTK's reader not tried (our parser only)\n");
+    }
+    std::filesystem::remove_all(dir);
+}
