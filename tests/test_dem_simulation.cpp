@@ -274,3 +274,28 @@ TEST_CASE("bad input and blow-ups stop with a message", "[dem]")
     CHECK(blow.find("blow-up") != std::string::npos);
     CHECK_THROWS_AS(LinearContactLaw(LinearLawParams{LinearLawParams::Mode::node, -1.0}), Error);
 }
+
+TEST_CASE("15000 bodies of 75 shapes cost little more than the 75 shapes", "[dem]")
+{
+    std::vector<std::shared_ptr<const Shape>> shapes;
+    std::size_t shapeBytes = 0;
+    for (int k = 0; k < 75; ++k) {  // small spheres of 75 sizes (10 voxels per radius, 200 nodes)
+        const double r = 0.004 * (1 + 0.005 * k);  // 4 to 5.5 mm, on a 12 mm lattice
+        shapes.push_back(test::shapeOf(*test::sphereGrid(r, 10), 200));
+        shapeBytes += std::size_t(shapes.back()->grid().memUsage()) + shapes.back()->nodes().size() * sizeof(SurfaceNode);
+    }
+    Simulation sim(shapes, std::make_shared<LinearContactLaw>(LinearLawParams{}));
+    for (int i = 0; i < 15000; ++i) {  // a loose lattice: no contacts
+        Body b;
+        b.shape = i % 75;
+        b.x = 0.012 * Eigen::Vector3d(i % 25, (i / 25) % 25, i / 625);
+        sim.addBody(b);
+    }
+    sim.step();
+    const double perBody = double(sim.memoryBytes()) / 15000;
+    std::printf("75 shapes: %.1f MB (grids + nodes); 15,000 bodies add %.0f bytes each (%.2f MB), %zu contacts\n", shapeBytes / 1e6,
+                perBody, sim.memoryBytes() / 1e6, sim.contacts().size());
+    CHECK(sim.contacts().empty());
+    CHECK(perBody < 400);                                 // state, poses, force slots: no per-body shape data
+    CHECK(sim.memoryBytes() < 0.2 * double(shapeBytes));  // "little more memory than the 75 shapes"
+}

@@ -124,13 +124,18 @@ void benchDem(const Options& o)
     t0 = std::chrono::steady_clock::now();
     for (int k = 0; k < o.steps; ++k) sim.step(), samples += double(sim.nodeSamples()), builds += double(sim.nodeListBuilds());
     const double tRun = since(t0);
-    int pp = 0, pw = 0;
+    int pp = 0, pw = 0, oneSided = 0, shallow = 0;
     double ov = 0, ovMax = 0;
     for (const auto& c : sim.contacts()) {
         (c.b >= 0 ? pp : pw) += 1;
+        if (c.b >= 0 && (c.nodesA == 0 || c.nodesA == c.nodes)) ++oneSided;
+        if (c.b >= 0 && c.overlap < 5e-4 * D) ++shallow;
         ov += c.overlap, ovMax = std::max(ovMax, c.overlap);
     }
     const double ours = o.n * o.steps / tRun, perBodyKb = double(sim.memoryBytes()) / o.n / 1024;
+    std::printf("lsgrain: of the %d p-p contacts %d are seen from one body's nodes only (YADE tests one direction), %d overlap "
+                "less than 5e-4 D\n",
+                pp, oneSided, shallow);
     std::printf("lsgrain (%s law, %d thread%s): %.3f ms/step, %.0f particle-steps/s, %.0f node samples/step, %.1f node-list builds/step, pairs checked %ld, "
                 "contacts p-p %d / p-w %d, overlap/D mean %.2e max %.2e, engine state %.1f KB/body, RSS: shape %.1f MB, "
                 "bodies+contacts %.1f MB (%.1f KB/body), peak %.0f MB\n",

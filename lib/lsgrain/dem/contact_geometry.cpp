@@ -147,6 +147,7 @@ ContactGeometry combinePair(const NodeSums& ab, const NodeSums& ba, const Eigen:
     ContactGeometry g;
     g.centre = c;
     g.count = ab.count + ba.count;
+    g.countFirst = ab.count;
     g.deep = ab.deep || ba.deep;
     if (g.count == 0) return g;
     g.S = 0.5 * (ab.S - ba.S);
@@ -163,7 +164,7 @@ ContactGeometry fromOneSide(const NodeSums& s, const Eigen::Vector3d& c)
 {
     ContactGeometry g;
     g.centre = c;
-    g.count = s.count;
+    g.count = g.countFirst = s.count;
     g.deep = s.deep;
     if (g.count == 0) return g;
     g.S = s.S;

@@ -43,7 +43,8 @@ struct ContactGeometry {
     Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< application point (world), m
     Eigen::Vector3d centre = Eigen::Vector3d::Zero(); ///< c, the moment reference (world), m
     double W = 0, WDD = 0, depth = 0;
-    int count = 0;
+    int count = 0;         ///< penetrating nodes, both directions
+    int countFirst = 0;    ///< of them, the first body's nodes
     bool deep = false;
     bool touching() const { return count > 0; }
 };

@@ -224,7 +224,7 @@ void Simulation::forces(double dt)
         elastic_ += f.energy;
         const double fnNorm = f.normal.norm();
         records_.push_back({c.a, c.b, g.point, fnNorm > 0 ? Eigen::Vector3d(f.normal / fnNorm) : Eigen::Vector3d(g.S.normalized()),
-                            f.normal, f.tangential, g.depth, g.count, c.history.sliding});
+                            f.normal, f.tangential, g.depth, g.count, g.countFirst, c.history.sliding});
     }
     for (std::size_t i = 0; i < bodies_.size(); ++i) {  // a contact too stiff for dt would blow up
         const Shape& s = shape(bodies_[i].shape);

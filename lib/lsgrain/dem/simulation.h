@@ -38,6 +38,7 @@ struct ContactRecord {
     Eigen::Vector3d fn, ft;        ///< N, on a
     double overlap = 0;            ///< deepest node, m
     int nodes = 0;                 ///< penetrating nodes (both directions)
+    int nodesA = 0;                ///< of them, a's nodes inside b
     bool sliding = false;
 };
 
