@@ -245,7 +245,7 @@ TEST_CASE("bad input and blow-ups stop with a message", "[dem]")
     nan.v.x() = std::nan("");
     CHECK(message([&] { Simulation(std::vector<std::shared_ptr<const Shape>>{s}, law).addBody(nan); }).find("non-finite") != std::string::npos);
     SimulationOptions big;
-    big.dt = 1e-3;  // m = 0.0113 kg, kn = 4e6 N/m: the limit is 2 sqrt(m/kn) = 1.06e-4 s
+    big.dt = 1e-3;  // m = 0.0113 kg, kn = 4e6 N/m: the limit is ~sqrt(m/kn) = 5e-5 s
     const std::string tooBig = message([&] {
         Simulation sim({s}, law, big);
         sim.addBody(Body{});
@@ -298,4 +298,69 @@ TEST_CASE("15000 bodies of 75 shapes cost little more than the 75 shapes", "[dem
     CHECK(sim.contacts().empty());
     CHECK(perBody < 400);                                 // state, poses, force slots: no per-body shape data
     CHECK(sim.memoryBytes() < 0.2 * double(shapeBytes));  // "little more memory than the 75 shapes"
+}
+
+TEST_CASE("damping: global damping decays a free body's velocity as exp(-c t); local damping settles a sphere on a wall", "[dem]")
+{
+    const auto s = test::shapeOf(*test::sphereGrid(0.01), 500);
+    {
+        SimulationOptions o;
+        o.dt = 2e-5;
+        o.globalDamping = 20;  // 1/s
+        Simulation sim({s}, std::make_shared<LinearContactLaw>(LinearLawParams{}), o);
+        Body b;
+        b.v = Eigen::Vector3d(1, 0, 0);
+        b.w = Eigen::Vector3d(0, 0, 10);
+        sim.addBody(b);
+        sim.run(5000);  // 0.1 s: exp(-2)
+        const double v = sim.bodies()[0].v.x(), w = sim.bodies()[0].w.z(), e = std::exp(-2.0);
+        std::printf("global damping c = 20/s over 0.1 s: v/v0 %.6f, w/w0 %.6f (exp(-2) = %.6f)\n", v, w / 10, e);
+        // The force uses the velocity at each half kick: a first-order scheme in c dt = 4e-4.
+        CHECK(v == Approx(e).epsilon(5e-4));
+        CHECK(w / 10 == Approx(e).epsilon(5e-4));
+    }
+    {
+        LinearLawParams p;
+        p.mode = LinearLawParams::Mode::deepest;
+        SimulationOptions o;
+        o.gravity = Eigen::Vector3d(0, 0, -9.81);
+        o.localDamping = 0.7;
+        Simulation sim({s}, std::make_shared<LinearContactLaw>(p), o);  // dt = 0.2 sqrt(m/kn)
+        Body b;
+        b.x = Eigen::Vector3d(0, 0, 0.0105);
+        sim.addBody(b);
+        sim.addWall(Wall{});
+        sim.run(50000);
+        const double mg = s->mass() * 9.81;
+        std::printf("local damping 0.7: after %ld steps, kinetic energy %.2e J, wall force %.6f of m g\n", sim.steps(), sim.kineticEnergy(),
+                    -sim.walls()[0].force.z() / mg);
+        CHECK(sim.kineticEnergy() < 1e-12);  // at rest (m g h of the drop: 5e-5 J)
+        CHECK(-sim.walls()[0].force.z() == Approx(mg).epsilon(1e-4));  // static: the contact carries the weight
+    }
+}
+
+TEST_CASE("a contact that stiffens beyond what dt allows stops the run before the energy grows", "[dem]")
+{
+    const auto s = test::shapeOf(*test::sphereGrid(0.01), 2000);
+    SimulationOptions o;
+    // Stable for one node (the limit is 2/omega, omega^2 = kn (1/m + r^2/I)), not for the ~30 a
+    // pressed sphere has.
+    const double r = s->boundingRadius();
+    o.dt = 0.9 * 2 / std::sqrt(4e6 * (1 / s->mass() + r * r / s->principalInertia().minCoeff()));
+    Simulation sim({s}, std::make_shared<LinearContactLaw>(LinearLawParams{}), o);
+    Body b;
+    b.x = Eigen::Vector3d(0, 0, 0.0101);
+    b.v = Eigen::Vector3d(0, 0, -0.5);
+    sim.addBody(b);
+    sim.addWall(Wall{});
+    std::string msg;
+    double energy = 0;
+    try {
+        for (int k = 0; k < 1000; ++k) sim.step(), energy = std::max(energy, sim.kineticEnergy() + sim.elasticEnergy());
+    } catch (const Error& e) {
+        msg = e.what();
+    }
+    std::printf("stiffening contact: '%s' (energy so far %.3e J, initial %.3e J)\n", msg.c_str(), energy, 0.5 * s->mass() * 0.25);
+    CHECK(msg.find("need dt <") != std::string::npos);
+    CHECK(energy < 1.5 * 0.5 * s->mass() * 0.25);  // stopped before the instability added energy
 }

@@ -58,7 +58,7 @@ int Simulation::addWall(const Wall& w)
 void Simulation::validateStart()
 {
     if (bodies_.empty()) throw Error("simulation: no bodies");
-    double mMin = 1e300, rMin = 1e300, aMin = 1e300, dxMin = 1e300;
+    double mMin = 1e300, rMin = 1e300, aMin = 1e300, dxMin = 1e300, wMax = 0;
     for (const Body& b : bodies_) {
         const Shape& s = shape(b.shape);
         mMin = std::min(mMin, s.mass());
@@ -66,10 +66,16 @@ void Simulation::validateStart()
         dxMin = std::min(dxMin, s.voxelSize());
         for (const auto& n : s.nodes()) aMin = std::min(aMin, n.area);
     }
-    const double k = law_->minimumStiffness(aMin), limit = 2 * std::sqrt(mMin / k);
+    const double k = law_->minimumStiffness(aMin);
+    for (const Body& b : bodies_) {  // one contact of stiffness k at the bounding radius: translation and rotation
+        const Shape& s = shape(b.shape);
+        wMax = std::max(wMax, std::sqrt(k * (1 / s.mass() + s.boundingRadius() * s.boundingRadius() / s.principalInertia().minCoeff())));
+    }
+    const double limit = 2 / wMax;
     if (dt_ == 0) dt_ = o_.timeStepFactor * std::sqrt(mMin / k);
     if (dt_ > limit)
-        throw Error("simulation: time step " + num(dt_) + " s is above the stability limit 2 sqrt(m_min/k) = " + num(limit) + " s");
+        throw Error("simulation: time step " + num(dt_) + " s is above the stability limit " + num(limit) +
+                    " s of one contact (2/omega, omega^2 = k (1/m + r^2/I_min))");
     broad_ = BroadPhase(o_.skin > 0 ? o_.skin : 0.1 * rMin);
     margin_ = o_.nodeMargin > 0 ? o_.nodeMargin : dxMin;
     started_ = true;

@@ -53,7 +53,8 @@ public:
 
     /// Advances one step. Throws lsgrain::Error on a blow-up (overlap beyond maxOverlap, a node
     /// deep inside another body, a non-finite state, a contact too stiff for dt), on initial
-    /// overlaps beyond initialOverlap, and for dt above the stability limit 2 sqrt(m_min/k_min).
+    /// overlaps beyond initialOverlap, and for dt above the stability limit of one contact of the
+    /// smallest stiffness at a body's bounding radius (2/omega, omega^2 = k (1/m + r^2/I_min)).
     void step();
     void run(long steps);
 
