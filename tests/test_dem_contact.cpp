@@ -150,7 +150,7 @@ TEST_CASE("sphere-plate static force: traction mode gives k pi R h^2 for any nod
     }
 }
 
-TEST_CASE("sphere on a wall, node and traction modes: restitution and duration of the F ~ h^2 contact", "[dem]")
+TEST_CASE("sphere on a wall, node and traction modes: the requested restitution, and the duration of the F ~ h^2 contact", "[dem]")
 {
     const auto grid = test::sphereGrid(R);
     for (const Mode mode : {Mode::traction, Mode::node}) {
@@ -159,20 +159,23 @@ TEST_CASE("sphere on a wall, node and traction modes: restitution and duration o
         p.mode = mode;
         p.kn = 2e3;  // N/m per node: overlaps of ~2 % of R, as for the traction case
         p.knArea = 1e10;
-        p.dampingRatio = 0.2;
+        p.restitution = 0.5;
+        const LinearContactLaw law(p);
+        const double zeta = law.params().dampingRatio;
         // F = K h^2 on a sphere: K = k_area pi R, or kn (n / 4 pi R^2) pi R in node mode.
         const double K = mode == Mode::traction ? p.knArea * M_PI * R : p.kn * double(s->nodes().size()) / (4 * R);
         for (const double v0 : {0.5, 2.0}) {
-            const Impact ode = oneDimensional(s->mass(), K, 2, p.dampingRatio, v0, true);
+            const Impact ode = oneDimensional(s->mass(), K, 2, zeta, v0, true);
             const Impact r = sphereOnWall(s, p, v0, ode.duration / 2000);
-            std::printf("%s mode, %zu nodes, v0 %.1f m/s: e %.4f (1-D K h^2 model %.4f; the linear formula would say %.4f), duration %.4e s "
-                        "(1-D %.4e), max overlap %.2e m (1-D %.2e)\n",
-                        mode == Mode::node ? "node" : "traction", s->nodes().size(), v0, r.restitution, ode.restitution,
-                        std::exp(-M_PI * 0.2 / std::sqrt(1 - 0.04)), r.duration, ode.duration, r.maxDepth, ode.maxDepth);
-            // traction: the static force is within 2 % (test above), so e and the duration are too;
-            const double tol = 0.02;
-            CHECK(r.restitution == Approx(ode.restitution).epsilon(tol));
-            CHECK(r.duration == Approx(ode.duration).epsilon(tol));
+            std::printf("%s mode, %zu nodes, e = 0.5 asked (zeta %.4f; the linear formula would give %.4f): v0 %.1f m/s: e %.4f (1-D K h^2 "
+                        "model %.4f), duration %.4e s (1-D %.4e), max overlap %.2e m (1-D %.2e)\n",
+                        mode == Mode::node ? "node" : "traction", s->nodes().size(), zeta, std::exp(-M_PI * zeta / std::sqrt(1 - zeta * zeta)),
+                        v0, r.restitution, ode.restitution, r.duration, ode.duration, r.maxDepth, ode.maxDepth);
+            // The calibration is the library's, the 1-D model the test's own: they agree to RK4 error.
+            CHECK(ode.restitution == Approx(0.5).epsilon(1e-3));
+            // traction: the static force is within 2 % (test above), so e and the duration are too.
+            CHECK(r.restitution == Approx(0.5).epsilon(0.02));  // the acceptance tolerance
+            CHECK(r.duration == Approx(ode.duration).epsilon(0.02));
         }
     }
 }

@@ -18,6 +18,11 @@ LinearContactLaw::LinearContactLaw(const LinearLawParams& p) : p_(p)
         if (!(p.ks >= 0 && std::isfinite(p.ks))) throw Error("contact law: ks must be >= 0 (N/m)");
     }
     if (!(p.dampingRatio >= 0 && p.dampingRatio < 1)) throw Error("contact law: damping ratio must lie in [0, 1)");
+    if (p.restitution != 0) {
+        if (!(p.restitution > 0 && p.restitution <= 1)) throw Error("contact law: restitution must lie in (0, 1]");
+        p_.dampingRatio = p.mode == LinearLawParams::Mode::deepest ? dampingRatioForRestitution(p.restitution)
+                                                                   : dampingRatioForRestitutionQuadratic(p.restitution);
+    }
 }
 
 NodeWeight LinearContactLaw::weight() const
@@ -86,6 +91,36 @@ double dampingRatioForRestitution(double e)
     if (!(e > 0 && e <= 1)) throw Error("restitution coefficient must lie in (0, 1]");
     const double l = std::log(e);
     return -l / std::sqrt(M_PI * M_PI + l * l);
+}
+
+double restitutionQuadratic(double zeta)
+{
+    // Scaled: m = K = v0 = 1, so u'' = -u^2 - 2 zeta sqrt(2u) u' from u = 0, u' = 1 until u = 0.
+    auto acc = [zeta](double u, double v) { return u <= 0 ? 0.0 : -(u * u + 2 * zeta * std::sqrt(2 * u) * v); };
+    const double dt = 1e-4;
+    double u = 0, v = 1, t = 0;
+    do {
+        const double k1u = v, k1v = acc(u, v), k2u = v + 0.5 * dt * k1v, k2v = acc(u + 0.5 * dt * k1u, v + 0.5 * dt * k1v);
+        const double k3u = v + 0.5 * dt * k2v, k3v = acc(u + 0.5 * dt * k2u, v + 0.5 * dt * k2v);
+        const double k4u = v + dt * k3v, k4v = acc(u + dt * k3u, v + dt * k3v);
+        u += dt / 6 * (k1u + 2 * k2u + 2 * k3u + k4u);
+        v += dt / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+    } while (u > 0 && (t += dt) < 100);  // a heavily damped contact creeps back: stop it there
+    return std::max(-v, 0.0);
+}
+
+double dampingRatioForRestitutionQuadratic(double e)
+{
+    if (!(e > 0 && e <= 1)) throw Error("restitution coefficient must lie in (0, 1]");
+    if (e == 1) return 0;
+    double lo = 0, hi = 0.999;
+    if (restitutionQuadratic(hi) > e)
+        throw Error("restitution " + num(e) + " is below what a d^2 contact with zeta < 1 gives (" + num(restitutionQuadratic(hi)) + ")");
+    for (int it = 0; it < 40; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (restitutionQuadratic(mid) > e ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
 }
 
 }  // namespace lsgrain

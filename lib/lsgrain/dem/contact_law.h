@@ -57,6 +57,10 @@ struct LinearLawParams {
     double knArea = 0;      ///< N/m^3 (traction)
     double ksArea = 0;      ///< N/m^3 (traction)
     double dampingRatio = 0;///< zeta in [0, 1)
+    /// If > 0: the restitution coefficient in (0, 1] to get, overriding dampingRatio: zeta from
+    /// the linear formula in deepest mode, and calibrated for a force growing as d^2 (a curved
+    /// surface on a flat or curved one: spheres) in node and traction modes (docs/dem.md).
+    double restitution = 0;
     bool noAttraction = false;  ///< clamp the normal force at 0
 };
 
@@ -74,7 +78,12 @@ private:
     LinearLawParams p_;
 };
 
-/// zeta giving restitution e in (0, 1] for a linear spring-dashpot.
+/// zeta giving restitution e in (0, 1] for a linear spring-dashpot (F = k d + c d').
 double dampingRatioForRestitution(double e);
+/// zeta giving restitution e in (0, 1] for F = K d^2 with c = 2 zeta sqrt(m dF/dd) (the dashpot
+/// may pull, as in the law): the 1-D impact integrated by RK4, zeta found by bisection.
+double dampingRatioForRestitutionQuadratic(double e);
+/// Restitution of that quadratic contact for a given zeta (independent of K, m and speed).
+double restitutionQuadratic(double zeta);
 
 }  // namespace lsgrain
