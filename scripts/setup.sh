@@ -5,7 +5,7 @@
 set -euo pipefail
 pkgs=(cmake make g++ pkg-config
       libopenvdb-dev libtbb-dev libeigen3-dev libassimp-dev libboost-iostreams-dev libimath-dev
-      libcli11-dev nlohmann-json3-dev catch2
+      libcli11-dev nlohmann-json3-dev libtomlplusplus-dev catch2
       python3 python3-numpy python3-matplotlib libopenvdb-tools python3-openvdb
       meshlab xvfb xauth   # the MeshLab APSS comparison (tests/cli/meshlab_apss.sh)
       python3-vtk9)        # VTK's own reader checks our .vtp snapshots (tests/test_dem_vtk.cpp)

@@ -194,7 +194,7 @@ void Simulation::forces(double dt)
     F_.assign(bodies_.size(), Eigen::Vector3d::Zero());
     T_.assign(bodies_.size(), Eigen::Vector3d::Zero());
     stiffness_.assign(bodies_.size(), 0.0);
-    for (Wall& w : walls_) w.force.setZero(), w.contacts = 0;
+    for (Wall& w : walls_) w.force.setZero(), w.contacts = 0, w.stiffness = 0;
     records_.clear();
     elastic_ = 0;
     samples_ = 0;
@@ -226,6 +226,7 @@ void Simulation::forces(double dt)
             Wall& w = walls_[std::size_t(-1 - c.b)];
             w.force -= Ft;
             ++w.contacts;
+            w.stiffness += f.stiffness;
         }
         elastic_ += f.energy;
         const double fnNorm = f.normal.norm();

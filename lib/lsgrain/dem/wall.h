@@ -16,6 +16,7 @@ struct Wall {
     double area = 0;                                       ///< m^2, for stress(); 0 = not set
     Eigen::Vector3d force = Eigen::Vector3d::Zero();       ///< N, exerted on the wall by the bodies (last step)
     int contacts = 0;                                      ///< bodies touching it (last step)
+    double stiffness = 0;                                  ///< N/m, summed normal stiffness of its contacts (last step)
 
     /// Normal stress on the wall (Pa, compression positive); 0 without an area.
     double stress() const { return area > 0 ? -normal.dot(force) / area : 0; }

@@ -1,0 +1,21 @@
+#include "lsgrain/dem/love_weber.h"
+
+#include "lsgrain/error.h"
+
+namespace lsgrain {
+
+Eigen::Matrix3d loveWeberStress(const std::vector<ContactRecord>& contacts, const std::vector<Body>& bodies, double volume, bool walls)
+{
+    if (!(volume > 0)) throw Error("Love-Weber stress: the volume must be positive (m^3)");
+    Eigen::Matrix3d s = Eigen::Matrix3d::Zero();
+    for (const ContactRecord& c : contacts) {
+        const Eigen::Vector3d f = c.fn + c.ft, xa = bodies[std::size_t(c.a)].x;
+        if (c.b >= 0)
+            s += f * (xa - bodies[std::size_t(c.b)].x).transpose();
+        else if (walls)
+            s += f * (xa - c.point).transpose();
+    }
+    return s / volume;
+}
+
+}  // namespace lsgrain
