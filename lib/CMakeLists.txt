@@ -44,6 +44,10 @@ add_library(lsgrain
   lsgrain/dem/love_weber.cpp
   lsgrain/dem/servo_wall.cpp
   lsgrain/dem/specimen.cpp
+  lsgrain/dem/simulation_state.cpp
+  lsgrain/triaxial/triaxial_config.cpp
+  lsgrain/triaxial/shape_library.cpp
+  lsgrain/triaxial/triaxial_run.cpp
   lsgrain/io/vtp_file.cpp
   lsgrain/generate/superellipsoid.cpp
 )
@@ -60,6 +64,10 @@ set_source_files_properties(lsgrain/abrasion/firey_flow.cpp lsgrain/abrasion/ban
 # nlohmann-json is header-only (Debian: nlohmann-json3-dev), used privately.
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(lsgrain PRIVATE nlohmann_json::nlohmann_json)
+# toml++ (Debian: libtomlplusplus-dev, a compiled library found by pkg-config) reads triaxial configs.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+target_link_libraries(lsgrain PRIVATE PkgConfig::TOMLPP)
 
 install(TARGETS lsgrain EXPORT lsgrainTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -22,6 +22,7 @@ add_executable(lsgrain_tests
   test_dem_simulation.cpp
   test_dem_vtk.cpp
   test_dem_boundary.cpp
+  test_triaxial.cpp
   dem_support.cpp
 )
 target_link_libraries(lsgrain_tests PRIVATE lsgrain::lsgrain Catch2::Catch2)

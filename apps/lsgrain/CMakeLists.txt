@@ -12,6 +12,7 @@ add_executable(lsgrain_cli
   cmd_abrade.cpp
   cmd_asperity.cpp
   cmd_study.cpp
+  cmd_triaxial.cpp
 )
 set_target_properties(lsgrain_cli PROPERTIES OUTPUT_NAME lsgrain)
 target_link_libraries(lsgrain_cli PRIVATE lsgrain::lsgrain CLI11::CLI11)

@@ -14,5 +14,6 @@ void addAsperityCommand(CLI::App& app);
 void addStudyCommand(CLI::App& app);
 void addAsperityBench(CLI::App& bench);  ///< bench asperity (cmd_bench_asperity.cpp)
 void addDemBench(CLI::App& bench);       ///< bench dem (cmd_bench_dem.cpp)
+void addTriaxialCommand(CLI::App& app);
 
 }  // namespace lsgrain::cli

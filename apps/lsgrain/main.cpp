@@ -30,6 +30,7 @@ int main(int argc, char** argv)
     lsgrain::cli::addVdb2MeshCommand(app);
     lsgrain::cli::addGenerateCommand(app);
     lsgrain::cli::addBenchCommand(app);
+    lsgrain::cli::addTriaxialCommand(app);
     lsgrain::cli::addAbradeCommand(app);
     lsgrain::cli::addAsperityCommand(app);
     lsgrain::cli::addStudyCommand(app);

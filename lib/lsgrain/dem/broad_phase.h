@@ -20,6 +20,12 @@ public:
     const std::vector<std::pair<int, int>>& pairs() const { return pairs_; }
     long rebuilds() const { return rebuilds_; }
     double skin() const { return skin_; }
+    /// Positions at the last build and the pair list (for checkpoints).
+    const std::vector<Eigen::Vector3d>& buildPositions() const { return x0_; }
+    void restore(std::vector<Eigen::Vector3d> x0, std::vector<std::pair<int, int>> pairs, long rebuilds)
+    {
+        x0_ = std::move(x0), pairs_ = std::move(pairs), rebuilds_ = rebuilds;
+    }
 
 private:
     void rebuild(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& r);

@@ -136,7 +136,8 @@ int buildClusters(std::vector<SurfaceNode>& nodes, std::uint32_t begin, std::uin
 
 void validate(const ShapeOptions& o)
 {
-    if (!(o.density > 0 && o.density < 1e5)) throw Error("shape density must lie in (0, 1e5) kg/m^3");
+    // Up to 1e12: density scaling (quasi-static DEM) multiplies real densities by large factors.
+    if (!(o.density > 0 && o.density < 1e12)) throw Error("shape density must lie in (0, 1e12) kg/m^3");
     if (o.nodes < 10 || o.nodes > 1000000) throw Error("shape node count must lie in 10..1000000");
 }
 

@@ -13,6 +13,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <iosfwd>
 #include <memory>
 #include <vector>
 
@@ -80,6 +81,16 @@ public:
 
     /// Recomputes the forces now (after the caller changed bodies or walls).
     void computeForces();
+    /// Coulomb mu between bodies from now on (e.g. 0 during compression, 0.5 in shear).
+    void setFriction(double mu);
+    double friction() const { return o_.friction; }
+
+    /// The whole dynamic state (bodies, walls, contact histories and node lists, forces, broad
+    /// phase, clock): a Simulation built with the same shapes, law and options that load()s it
+    /// continues bit-identically. Binary, this machine's byte order; load() throws lsgrain::Error
+    /// for another format version or a truncated stream.
+    void save(std::ostream& out) const;
+    void load(std::istream& in);
 
 private:
     struct Contact {

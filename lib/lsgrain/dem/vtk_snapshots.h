@@ -22,6 +22,9 @@ public:
     VtkSnapshots(std::string dir, const std::vector<std::shared_ptr<const Shape>>& shapes);
     void write(const Simulation& sim);
     int count() const { return int(times_.size()); }
+    /// The times written so far (s); restore() continues a series after a resume.
+    const std::vector<double>& times() const { return times_; }
+    void restore(std::vector<double> times) { times_ = std::move(times); }
 
 private:
     std::string dir_;

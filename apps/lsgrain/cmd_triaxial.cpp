@@ -1,0 +1,46 @@
+// lsgrain triaxial CONFIG --out DIR [--resume]: the triaxial test of a TOML config
+// (lib/lsgrain/triaxial/triaxial_run.h). Ctrl-C writes a checkpoint; --resume continues it.
+#include "commands.h"
+#include "terminal.h"
+
+#include "lsgrain/error.h"
+#include "lsgrain/triaxial/triaxial_config.h"
+#include "lsgrain/triaxial/triaxial_run.h"
+
+#include <cstdio>
+#include <filesystem>
+
+namespace lsgrain::cli {
+
+void addTriaxialCommand(CLI::App& app)
+{
+    auto* cmd = app.add_subcommand("triaxial", "LS-DEM triaxial test from a TOML config (docs/triaxial.md)");
+    auto config = std::make_shared<std::string>();
+    auto out = std::make_shared<std::string>();
+    auto resume = std::make_shared<bool>(false);
+    cmd->add_option("config", *config, "TOML file (docs/examples/*.toml)")->required();
+    cmd->add_option("--out,-o", *out, "run folder (timeseries.csv, summary.json, vtk/, checkpoint.bin)")->required();
+    cmd->add_flag("--resume", *resume, "continue from the run folder's checkpoint");
+    cmd->callback([config, out, resume] {
+        const TriaxialConfig c = readTriaxialConfig(*config);  // every config error before anything is written
+        if (!*resume && std::filesystem::exists(*out + "/checkpoint.bin"))
+            throw Error(*out + ": holds a run already (use --resume, or another folder)");
+        installInterruptHandler();
+        TriaxialRun run(c, *out, *resume, printWarning);
+        Progress progress("triaxial", 0);
+        const char* stages[] = {"isotropic compression", "triaxial shear", "done"};
+        const bool done = run.run(
+            [&](const TriaxialStatus& s) {
+                char line[200];
+                std::snprintf(line, sizeof line, "%s, step %ld, eps1 %.4f, p %.4g Pa, %.0f steps/s%s", stages[s.stage], s.steps, s.axialStrain,
+                              s.meanStress, s.stepsPerSecond,
+                              s.remainingSeconds >= 0 ? (", " + std::to_string(long(s.remainingSeconds)) + " s left").c_str() : "");
+                progress.show(line);
+            },
+            [] { return interrupted(); });
+        if (!done) throw Error("interrupted at step " + std::to_string(run.status().steps) + ": checkpoint written, continue with --resume");
+        std::printf("triaxial: done in %ld steps; %s/summary.json, %s/timeseries.csv\n", run.status().steps, out->c_str(), out->c_str());
+    });
+}
+
+}  // namespace lsgrain::cli

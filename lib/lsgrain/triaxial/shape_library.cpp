@@ -1,0 +1,61 @@
+#include "lsgrain/triaxial/shape_library.h"
+
+#include "lsgrain/error.h"
+#include "lsgrain/io/vdb_file.h"
+#include "lsgrain/mesh/load_mesh.h"
+#include "lsgrain/particle.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <openvdb/tools/ValueTransformer.h>
+
+namespace lsgrain {
+
+std::vector<std::shared_ptr<const Shape>> loadShapeLibrary(const std::vector<std::string>& files, const ShapeLibraryOptions& o)
+{
+    if (files.empty()) throw Error("shape library: no files");
+    std::vector<std::shared_ptr<const Shape>> out;
+    for (const auto& f : files) {
+        openvdb::FloatGrid::Ptr g;
+        if (std::filesystem::path(f).extension() == ".vdb") {
+            for (const auto& c : readLevelSets(f))
+                if (o.grid.empty() || c->getName() == o.grid) {
+                    g = c;
+                    break;
+                }
+            if (!g) throw Error(f + ": no level set named '" + o.grid + "'");
+        } else {
+            MeshLoadOptions mo;
+            mo.units = o.units;
+            ParticleOptions po;
+            po.resolution = o.resolution;
+            // (the grid carries no density: the shape's mass uses o.density below)
+            g = makeParticle(loadMesh(f, mo), po);
+        }
+        if (o.scale != 1) {
+            g = g->deepCopy();
+            const float s = float(o.scale);
+            openvdb::tools::foreach (g->beginValueAll(), [s](const openvdb::FloatGrid::ValueAllIter& it) { it.setValue(*it * s); });
+            g->tree().root().setBackground(g->background() * s, false);
+            g->transform().postScale(o.scale);
+        }
+        try {
+            out.push_back(std::make_shared<const Shape>(Shape::fromLevelSet(*g, {o.density, o.nodes, 1})));
+        } catch (const Error& e) {
+            throw Error(f + ": " + e.what());
+        }
+    }
+    return out;
+}
+
+double medianDiameter(const std::vector<std::shared_ptr<const Shape>>& shapes, const std::vector<int>& which)
+{
+    std::vector<double> d;
+    for (int s : which) d.push_back(std::cbrt(6 * shapes[std::size_t(s)]->volume() / M_PI));
+    if (d.empty()) return 0;
+    std::nth_element(d.begin(), d.begin() + long(d.size() / 2), d.end());
+    return d[d.size() / 2];
+}
+
+}  // namespace lsgrain

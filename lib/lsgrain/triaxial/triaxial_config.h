@@ -1,0 +1,54 @@
+// TriaxialConfig: everything a triaxial test needs (issue 6, item 1), read from a TOML file by
+// readTriaxialConfig. Unknown keys and out-of-range values are errors naming the file and key.
+// Units: SI (m, s, kg, Pa, N/m); see docs/triaxial.md and docs/examples/*.toml.
+#pragma once
+#include "lsgrain/dem/contact_law.h"
+
+#include <string>
+#include <vector>
+
+namespace lsgrain {
+
+struct TriaxialConfig {
+    // [shapes]
+    std::vector<std::string> files;  ///< meshes (STL/OBJ/PLY/OFF) or .vdb level sets (paths relative to the config)
+    std::string grid;                ///< grid name to take from .vdb files ("" = the first level set)
+    int copies = 1;                  ///< bodies per shape (or `count` in total, cycling through the shapes)
+    int count = 0;
+    double scale = 1;                ///< size factor applied to every shape
+    double density = 2700;           ///< kg/m^3
+    int nodes = 2000;                ///< surface nodes per shape
+    int resolution = 50;             ///< voxels per D_eq when a mesh is converted
+    std::string units = "m";         ///< mesh units: m, cm, mm
+    // [contact]
+    LinearLawParams law;             ///< mode, kn, ks, kn_area, ks_area, damping_ratio / restitution
+    double friction = 0.5;           ///< mu_p during shear (0 during compression)
+    double wallFriction = 0;         ///< mu_pw during shear (0 during compression)
+    // [specimen]
+    double solidFraction = 0.1;      ///< of the initial loose packing (sets the box)
+    unsigned seed = 1;
+    // [isotropic]
+    double confining = 1e5;          ///< sigma_0, Pa
+    double stressTolerance = 0.01;   ///< |sigma_ii / sigma_0 - 1| at the end of compression
+    double kineticRatio = 1e-10;     ///< stop when E_k < ratio * kn * D50^2 per particle
+    long maxCompressionSteps = 2000000;
+    // [shear]
+    double strainRate = 0.01;        ///< 1/s, axial (top wall)
+    double axialStrain = 0.55;       ///< stop at this epsilon_1
+    // [servo]
+    double servoAlpha = 0.05;        ///< fraction of the force error closed per step
+    double servoMaxSpeed = 0.05;     ///< m/s
+    // [integration]
+    double timeStepFactor = 0.2;     ///< dt = f sqrt(m_min / k_min)
+    double localDamping = 0.2;       ///< Cundall alpha
+    double densityScaling = 1;       ///< multiplies every mass (quasi-static speed-up; checked by the inertial number)
+    // [output]
+    long outputEvery = 1000;         ///< steps between CSV rows
+    long vtkEvery = 0;               ///< steps between VTK snapshots (0 = start and end of each stage)
+    long checkpointEvery = 20000;    ///< steps between checkpoints
+};
+
+/// Throws lsgrain::Error "FILE: key: problem" for a missing file, bad TOML, an unknown key or a bad value.
+TriaxialConfig readTriaxialConfig(const std::string& path);
+
+}  // namespace lsgrain

@@ -1,0 +1,315 @@
+#include "lsgrain/triaxial/triaxial_run.h"
+
+#include "lsgrain/dem/love_weber.h"
+#include "lsgrain/dem/servo_wall.h"
+#include "lsgrain/dem/specimen.h"
+#include "lsgrain/dem/vtk_snapshots.h"
+#include "lsgrain/error.h"
+#include "lsgrain/io/atomic_file.h"
+#include "lsgrain/triaxial/shape_library.h"
+
+#include <Eigen/Eigenvalues>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace lsgrain {
+namespace {
+
+constexpr std::uint64_t kRunMagic = 0x6c73677472693031ull;  // "lsgtri01"
+
+/// Run state beside the simulation's (plain data, saved in the checkpoint).
+struct RunState {
+    int stage = 0;
+    double H0 = 0, V0 = 0, e0 = 0, phiPeak = 0, critPhi = 0, critE = 0, critQP = 0, maxInertial = 0;
+    long critN = 0, shearStart = 0;
+    double endCompression[9] = {};  // walls xx yy zz, Love-Weber (Eq. 7) xx yy zz, with walls xx yy zz (Pa)
+};
+
+const char* kHeader =
+    "time_s,step,stage,eps1,eps_v,void_ratio,p_Pa,q_Pa,q_over_p,phi_mob_deg,coordination,sxx_wall_Pa,syy_wall_Pa,szz_wall_Pa,"
+    "kinetic_J,inertial_number\n";
+
+}  // namespace
+
+struct TriaxialRun::Impl {
+    TriaxialConfig c;
+    std::string dir;
+    std::vector<std::shared_ptr<const Shape>> shapes;
+    std::unique_ptr<Simulation> sim;
+    std::unique_ptr<VtkSnapshots> vtk;
+    ServoWall servo;
+    RunState st;
+    TriaxialStatus status;
+    double solidVolume = 0, d50 = 0, density = 0;
+    WarningSink warn;
+
+    Eigen::Vector3d box() const
+    {
+        const auto& w = sim->walls();
+        return {w[1].point.x() - w[0].point.x(), w[3].point.y() - w[2].point.y(), w[5].point.z() - w[4].point.z()};
+    }
+    Eigen::Matrix3d loveWeber(bool walls) const
+    {
+        const Eigen::Vector3d L = box();
+        return loveWeberStress(sim->contacts(), sim->bodies(), L.prod(), walls);
+    }
+    void setAreas()
+    {
+        const Eigen::Vector3d L = box();
+        for (int k = 0; k < 6; ++k) sim->wall(k).area = L[(k / 2 + 1) % 3] * L[(k / 2 + 2) % 3];
+    }
+    double inertialNumber(double p) const { return p > 0 ? c.strainRate * d50 * std::sqrt(density / p) : 0; }
+
+    void writeRow()
+    {
+        const Eigen::Vector3d L = box();
+        const Eigen::Matrix3d s = loveWeber(false);
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(0.5 * (s + s.transpose()));
+        const Eigen::Vector3d ev = es.eigenvalues();  // ascending: sigma3, sigma2, sigma1
+        const double p = ev.sum() / 3, q = ev[2] - ev[0], phi = ev[2] + ev[0] > 0 ? std::asin(q / (ev[2] + ev[0])) * 180 / M_PI : 0;
+        const double eps1 = st.H0 > 0 ? (st.H0 - L.z()) / st.H0 : 0, epsV = st.V0 > 0 ? std::log(st.V0 / L.prod()) : 0;
+        const double e = L.prod() / solidVolume - 1;
+        int pp = 0;
+        for (const auto& r : sim->contacts()) pp += r.b >= 0;
+        const double I = st.stage == 1 ? inertialNumber(p) : 0;
+        if (st.stage == 1) {
+            st.phiPeak = std::max(st.phiPeak, phi);
+            st.maxInertial = std::max(st.maxInertial, I);
+            if (eps1 >= 0.4) st.critPhi += phi, st.critE += e, st.critQP += p > 0 ? q / p : 0, ++st.critN;
+        }
+        char line[512];
+        std::snprintf(line, sizeof line, "%.9g,%ld,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.4g,%.6g,%.6g,%.6g,%.4g,%.3g\n", sim->time(), sim->steps(),
+                      st.stage, eps1, epsV, e, p, q, p > 0 ? q / p : 0, phi, 2.0 * pp / double(sim->bodies().size()), sim->walls()[1].stress(),
+                      sim->walls()[3].stress(), sim->walls()[5].stress(), sim->kineticEnergy(), I);
+        std::ofstream f(dir + "/timeseries.csv", std::ios::app);
+        f << line;
+        f.flush();
+        if (!f) throw Error(dir + "/timeseries.csv: cannot append");
+        status.axialStrain = eps1, status.meanStress = p;
+    }
+
+    void writeSummary() const
+    {
+        nlohmann::json j;
+        j["particles"] = sim->bodies().size();
+        j["shapes"] = shapes.size();
+        j["D50_m"] = d50;
+        j["dt_s"] = sim->dt();
+        j["density_scaling"] = c.densityScaling;
+        j["stage"] = st.stage == 0 ? "isotropic compression" : st.stage == 1 ? "triaxial shear" : "done";
+        j["steps"] = sim->steps();
+        j["time_s"] = sim->time();
+        if (st.stage >= 1) {
+            j["e0"] = st.e0;
+            const char* names[9] = {"wall_sxx_Pa", "wall_syy_Pa", "wall_szz_Pa", "love_weber_sxx_Pa", "love_weber_syy_Pa", "love_weber_szz_Pa",
+                                    "love_weber_with_walls_sxx_Pa", "love_weber_with_walls_syy_Pa", "love_weber_with_walls_szz_Pa"};
+            for (int k = 0; k < 9; ++k) j["end_of_compression"][names[k]] = st.endCompression[k];
+            j["phi_peak_deg"] = st.phiPeak;
+            j["max_inertial_number"] = st.maxInertial;
+        }
+        if (st.critN > 0) {
+            j["critical_state"] = {{"phi_c_deg", st.critPhi / double(st.critN)}, {"e_c", st.critE / double(st.critN)},
+                                   {"q_over_p_c", st.critQP / double(st.critN)}, {"rows", st.critN}, {"definition", "mean over eps1 >= 0.4"}};
+        }
+        AtomicFile out(dir + "/summary.json");
+        std::ofstream(out.tempPath()) << j.dump(2) << "\n";
+        out.commit();
+    }
+
+    void checkpoint() const
+    {
+        AtomicFile out(dir + "/checkpoint.bin");
+        {
+            std::ofstream f(out.tempPath(), std::ios::binary);
+            f.write(reinterpret_cast<const char*>(&kRunMagic), sizeof kRunMagic);
+            f.write(reinterpret_cast<const char*>(&st), sizeof st);
+            const auto& t = vtk->times();
+            const std::uint64_t n = t.size();
+            f.write(reinterpret_cast<const char*>(&n), sizeof n);
+            f.write(reinterpret_cast<const char*>(t.data()), std::streamsize(n * sizeof(double)));
+            sim->save(f);
+            if (!f) throw Error(dir + "/checkpoint.bin: cannot write");
+        }
+        out.commit();
+    }
+
+    void restore()
+    {
+        const std::string path = dir + "/checkpoint.bin";
+        std::ifstream f(path, std::ios::binary);
+        if (!f) throw Error(path + ": no checkpoint to resume from");
+        std::uint64_t magic = 0, n = 0;
+        f.read(reinterpret_cast<char*>(&magic), sizeof magic);
+        if (magic != kRunMagic) throw Error(path + ": not a triaxial checkpoint of this version");
+        f.read(reinterpret_cast<char*>(&st), sizeof st);
+        f.read(reinterpret_cast<char*>(&n), sizeof n);
+        if (!f || n > (1u << 30)) throw Error(path + ": truncated");
+        std::vector<double> times(n);
+        f.read(reinterpret_cast<char*>(times.data()), std::streamsize(n * sizeof(double)));
+        try {
+            sim->load(f);
+        } catch (const Error& e) {
+            throw Error(path + ": " + e.what());
+        }
+        vtk->restore(times);
+        // Drop rows a killed run wrote after its last checkpoint.
+        std::ifstream in(dir + "/timeseries.csv");
+        std::stringstream kept;
+        std::string line;
+        if (std::getline(in, line)) kept << line << "\n";
+        while (std::getline(in, line)) {
+            const auto a = line.find(','), b = line.find(',', a + 1);
+            if (a != std::string::npos && b != std::string::npos && std::stol(line.substr(a + 1, b - a - 1)) <= sim->steps()) kept << line << "\n";
+        }
+        AtomicFile out(dir + "/timeseries.csv");
+        std::ofstream(out.tempPath()) << kept.str();
+        out.commit();
+    }
+
+    void build(bool resume)
+    {
+        ShapeLibraryOptions so;
+        so.grid = c.grid, so.scale = c.scale, so.density = c.density * c.densityScaling, so.nodes = c.nodes, so.resolution = c.resolution;
+        so.units = parseLengthUnit(c.units);
+        density = so.density;
+        shapes = loadShapeLibrary(c.files, so);
+        std::vector<int> which;
+        const int n = c.count > 0 ? c.count : c.copies * int(shapes.size());
+        for (int i = 0; i < n; ++i) which.push_back(i % int(shapes.size()));
+        for (int s : which) solidVolume += shapes[std::size_t(s)]->volume();
+        d50 = medianDiameter(shapes, which);
+        SimulationOptions o;
+        o.timeStepFactor = c.timeStepFactor;
+        o.localDamping = c.localDamping;
+        sim = std::make_unique<Simulation>(shapes, std::make_shared<LinearContactLaw>(c.law), o);
+        servo.target = c.confining, servo.alpha = c.servoAlpha, servo.maxSpeed = c.servoMaxSpeed;
+        servo.validate();
+        const double L = std::cbrt(solidVolume / c.solidFraction);
+        std::vector<Body> bodies;
+        if (!resume) {
+            SpecimenOptions sp;
+            sp.box = L, sp.seed = c.seed;
+            bodies = randomSpecimen(shapes, which, sp);
+        }
+        std::filesystem::create_directories(dir);
+        vtk = std::make_unique<VtkSnapshots>(dir + "/vtk", shapes);
+        if (resume) {  // bodies and walls come from the checkpoint
+            restore();
+            return;
+        }
+        for (const Body& b : bodies) sim->addBody(b);
+        for (int a = 0; a < 3; ++a)
+            for (const double s : {-1.0, 1.0}) {
+                Wall w;
+                w.normal = -s * Eigen::Vector3d::Unit(a);
+                w.point = s * 0.5 * L * Eigen::Vector3d::Unit(a);
+                sim->addWall(w);
+            }
+        sim->setFriction(0);
+        setAreas();
+        std::ofstream(dir + "/timeseries.csv") << kHeader;
+        sim->computeForces();
+        vtk->write(*sim);
+        writeRow();
+        writeSummary();
+    }
+
+    bool compressed() const
+    {
+        double ek = sim->kineticEnergy() / double(sim->bodies().size());
+        if (!(ek < c.kineticRatio * c.law.kn * d50 * d50)) return false;
+        for (int k = 0; k < 6; ++k)
+            if (std::abs(sim->walls()[std::size_t(k)].stress() / c.confining - 1) > c.stressTolerance) return false;
+        return true;
+    }
+
+    void startShear()
+    {
+        const Eigen::Vector3d L = box();
+        const Eigen::Matrix3d lw = loveWeber(false), lww = loveWeber(true);
+        for (int a = 0; a < 3; ++a) {
+            st.endCompression[a] = sim->walls()[std::size_t(2 * a + 1)].stress();
+            st.endCompression[3 + a] = lw(a, a), st.endCompression[6 + a] = lww(a, a);
+        }
+        st.e0 = L.prod() / solidVolume - 1;
+        st.H0 = L.z(), st.V0 = L.prod(), st.stage = 1, st.shearStart = sim->steps();
+        sim->setFriction(c.friction);
+        for (int k = 0; k < 6; ++k) sim->wall(k).friction = c.wallFriction;
+        vtk->write(*sim);
+        writeSummary();
+        const double I = inertialNumber(c.confining);
+        if (warn && I > 1e-3)
+            warn("inertial number " + num(I) + " at the strain rate " + num(c.strainRate) + " 1/s is above 1e-3: not quasi-static");
+    }
+};
+
+TriaxialRun::TriaxialRun(const TriaxialConfig& config, std::string dir, bool resume, const WarningSink& warn) : m_(new Impl)
+{
+    m_->c = config, m_->dir = std::move(dir), m_->warn = warn;
+    m_->build(resume);
+    m_->status.stage = m_->st.stage, m_->status.steps = m_->sim->steps();
+}
+
+TriaxialRun::~TriaxialRun() = default;
+
+const Simulation& TriaxialRun::simulation() const { return *m_->sim; }
+const TriaxialStatus& TriaxialRun::status() const { return m_->status; }
+
+bool TriaxialRun::run(const std::function<void(const TriaxialStatus&)>& progress, const std::function<bool()>& stop)
+{
+    Impl& m = *m_;
+    const auto t0 = std::chrono::steady_clock::now();
+    const long s0 = m.sim->steps();
+    while (m.st.stage < 2) {
+        if (stop && stop()) {
+            m.checkpoint();
+            return false;
+        }
+        Simulation& sim = *m.sim;
+        const double dt = sim.dt();  // set when the forces were first computed
+        if (m.st.stage == 0) {
+            for (int k = 0; k < 6; ++k) m.servo.control(sim.wall(k), dt);
+        } else {
+            for (int k = 0; k < 4; ++k) m.servo.control(sim.wall(k), dt);
+            sim.wall(4).velocity.setZero();
+            sim.wall(5).velocity = m.c.strainRate * m.st.H0 * sim.walls()[5].normal;
+        }
+        sim.step();
+        m.setAreas();
+        const long n = sim.steps();
+        if (n % m.c.outputEvery == 0) m.writeRow();
+        if (m.c.vtkEvery > 0 && n % m.c.vtkEvery == 0) m.vtk->write(sim);
+        if (m.st.stage == 0 && n % 100 == 0 && m.compressed()) {
+            m.writeRow();
+            m.startShear();
+        } else if (m.st.stage == 0 && n >= m.c.maxCompressionSteps) {
+            throw Error("isotropic compression did not settle in " + std::to_string(n) + " steps (isotropic.max_steps)");
+        } else if (m.st.stage == 1 && (m.st.H0 - m.box().z()) / m.st.H0 >= m.c.axialStrain) {
+            m.writeRow();
+            m.vtk->write(sim);
+            m.st.stage = 2;
+        }
+        if (n % m.c.checkpointEvery == 0 || m.st.stage == 2) m.checkpoint();
+        m.status.stage = m.st.stage, m.status.steps = n;
+        if (progress && n % 100 == 0) {
+            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            m.status.stage = m.st.stage, m.status.steps = n, m.status.stepsPerSecond = wall > 0 ? double(n - s0) / wall : 0;
+            const double eps1 = m.st.stage == 1 ? (m.st.H0 - m.box().z()) / m.st.H0 : 0;
+            m.status.axialStrain = eps1;
+            m.status.remainingSeconds = m.st.stage == 1 && m.status.stepsPerSecond > 0
+                                            ? (m.c.axialStrain - eps1) / (m.c.strainRate * dt) / m.status.stepsPerSecond
+                                            : -1;
+            progress(m.status);
+        }
+    }
+    m.status.stage = 2;
+    m.writeSummary();
+    return true;
+}
+
+}  // namespace lsgrain

@@ -1,0 +1,50 @@
+// TriaxialRun: the paper's numerical experiment (section 4.2, Eq. 7; issue 6) on the LS-DEM engine.
+// Stages: specimen (random loose packing in a cube of six walls), isotropic compression
+// (mu = 0, servo walls to sigma_0 until E_k < ratio kn D50^2 per particle and every wall within
+// the tolerance), drained true-triaxial shear (mu_p, top wall at a constant axial strain rate,
+// lateral walls at sigma_0 by servo) to the final axial strain. Writes into the run folder:
+//   timeseries.csv  a row every `output.every` steps, appended and flushed (a kill loses nothing);
+//   summary.json    e0, stresses at the end of compression, peak and critical-state values;
+//   vtk/*.vtp,pvd   snapshots (dem/vtk_snapshots.h);
+//   checkpoint.bin  written atomically every `output.checkpoint_every` steps and on a stop;
+// and resumes from the checkpoint bit-identically. Units: SI.
+#pragma once
+#include "lsgrain/dem/simulation.h"
+#include "lsgrain/error.h"
+#include "lsgrain/triaxial/triaxial_config.h"
+
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace lsgrain {
+
+struct TriaxialStatus {
+    int stage = 0;              ///< 0 compression, 1 shear, 2 done
+    long steps = 0;
+    double axialStrain = 0;     ///< epsilon_1
+    double meanStress = 0;      ///< p, Pa (Love-Weber, Eq. 7)
+    double stepsPerSecond = 0;
+    double remainingSeconds = -1;  ///< wall-clock estimate, -1 when unknown
+};
+
+class TriaxialRun {
+public:
+    /// Builds the specimen (or, with resume, restores the checkpoint in `dir`). Throws
+    /// lsgrain::Error for bad shapes or a missing/foreign checkpoint; writes nothing before that.
+    TriaxialRun(const TriaxialConfig& config, std::string dir, bool resume, const WarningSink& warn = {});
+    ~TriaxialRun();
+
+    /// Runs until done, or until stop() returns true (then writes a checkpoint and returns false).
+    /// progress() is called every 100 steps.
+    bool run(const std::function<void(const TriaxialStatus&)>& progress = {}, const std::function<bool()>& stop = {});
+
+    const Simulation& simulation() const;
+    const TriaxialStatus& status() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_;
+};
+
+}  // namespace lsgrain

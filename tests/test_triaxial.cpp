@@ -1,0 +1,139 @@
+// Triaxial protocol (triaxial/): config errors, the end of isotropic compression (Love-Weber
+// against the walls), kill-and-resume giving the uninterrupted run's state bit for bit.
+#include "dem_support.h"
+#include "lsgrain/error.h"
+#include "lsgrain/io/vdb_file.h"
+#include "lsgrain/triaxial/triaxial_config.h"
+#include "lsgrain/triaxial/triaxial_run.h"
+
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+using namespace lsgrain;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path scratch(const std::string& name)
+{
+    const fs::path d = fs::temp_directory_path() / ("lsgrain-test-triaxial-" + name);
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
+
+std::string readAll(const fs::path& p)
+{
+    std::ifstream f(p, std::ios::binary);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+}
+
+/// Level-set spheres (the control case): 27 of radius 10 mm, frictionless compression to 100 kPa,
+/// then a short shear (2 % at a rate giving an inertial number ~1e-3).
+TriaxialConfig sphereConfig(const fs::path& dir)
+{
+    auto g = test::sphereGrid(0.01, 10);
+    g->setName("sphere");
+    writeVdb((dir / "sphere.vdb").string(), {g});
+    TriaxialConfig c;
+    c.files = {(dir / "sphere.vdb").string()};
+    c.copies = 27, c.nodes = 500, c.density = 2700 * 100.0, c.densityScaling = 1;
+    c.law.mode = LinearLawParams::Mode::deepest;
+    c.law.restitution = 0.5;
+    c.solidFraction = 0.15, c.stressTolerance = 0.01, c.kineticRatio = 1e-8;
+    c.strainRate = 0.02, c.axialStrain = 0.02;
+    c.servoMaxSpeed = 0.2, c.localDamping = 0.3;
+    c.outputEvery = 200, c.checkpointEvery = 1000;
+    return c;
+}
+
+}  // namespace
+
+TEST_CASE("triaxial config: unknown keys, bad values, empty libraries are errors naming the key", "[triaxial]")
+{
+    const fs::path d = scratch("config");
+    auto message = [&](const std::string& toml) {
+        std::ofstream(d / "c.toml") << toml;
+        try {
+            readTriaxialConfig((d / "c.toml").string());
+        } catch (const Error& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    const std::string ok = "[shapes]\nfiles = [\"a.stl\"]\n";
+    CHECK(message(ok).empty());
+    CHECK(message(ok + "[contact]\nkn = -1\n").find("contact.kn: must lie in") != std::string::npos);
+    CHECK(message(ok + "[shear]\nstrain_rat = 0.01\n").find("shear.strain_rat: unknown key") != std::string::npos);
+    CHECK(message("[shapes]\nfiles = []\n").find("shapes.files: the shape library is empty") != std::string::npos);
+    CHECK(message(ok + "[contact]\nmode = \"hertz\"\n").find("contact.mode: unknown value 'hertz'") != std::string::npos);
+    CHECK(message(ok + "[output\n").find("c.toml:") != std::string::npos);  // a TOML syntax error with its line
+    std::ofstream(d / "c.toml") << ok;
+    const TriaxialConfig c = readTriaxialConfig((d / "c.toml").string());
+    CHECK(c.files[0] == (d / "a.stl").string());  // relative to the config
+    // An unreadable shape file stops the run before anything is written.
+    TriaxialConfig bad = c;
+    std::ofstream(d / "broken.vdb") << "not a vdb";
+    bad.files = {(d / "broken.vdb").string()};
+    CHECK_THROWS_WITH(TriaxialRun(bad, (d / "run").string(), false), Catch::Contains("broken.vdb"));
+    CHECK_FALSE(fs::exists(d / "run"));
+}
+
+TEST_CASE("triaxial on level-set spheres: Love-Weber agrees with the walls at the end of compression", "[triaxial]")
+{
+    const fs::path d = scratch("spheres");
+    const TriaxialConfig c = sphereConfig(d);
+    TriaxialRun run(c, (d / "run").string(), false);
+    REQUIRE(run.run());
+    const nlohmann::json s = nlohmann::json::parse(readAll(d / "run" / "summary.json"));
+    const auto& ec = s.at("end_of_compression");
+    std::printf("spheres (27): e0 %.3f, walls %.4g / %.4g / %.4g Pa, Love-Weber with walls %.4g / %.4g / %.4g, Eq. 7 (body contacts) "
+                "%.4g / %.4g / %.4g, %ld steps\n",
+                double(s.at("e0")), double(ec.at("wall_sxx_Pa")), double(ec.at("wall_syy_Pa")), double(ec.at("wall_szz_Pa")),
+                double(ec.at("love_weber_with_walls_sxx_Pa")), double(ec.at("love_weber_with_walls_syy_Pa")),
+                double(ec.at("love_weber_with_walls_szz_Pa")), double(ec.at("love_weber_sxx_Pa")), double(ec.at("love_weber_syy_Pa")),
+                double(ec.at("love_weber_szz_Pa")), long(s.at("steps")));
+    for (const char* a : {"xx", "yy", "zz"}) {
+        const double wall = ec.at(std::string("wall_s") + a + "_Pa");
+        CHECK(wall == Approx(1e5).epsilon(0.01));  // the compression's stop tolerance
+        CHECK(double(ec.at(std::string("love_weber_with_walls_s") + a + "_Pa")) == Approx(wall).epsilon(0.03));  // the acceptance's 3 %
+    }
+    CHECK(double(s.at("e0")) > 0.3);
+    CHECK(fs::exists(d / "run" / "vtk" / "bodies.pvd"));
+}
+
+TEST_CASE("triaxial: a run stopped mid-shear and resumed ends identical to an uninterrupted one", "[triaxial]")
+{
+    const fs::path d = scratch("resume");
+    const TriaxialConfig c = sphereConfig(d);
+    {
+        TriaxialRun whole(c, (d / "whole").string(), false);
+        REQUIRE(whole.run());
+    }
+    long stoppedAt = 0;
+    {
+        TriaxialRun part(c, (d / "part").string(), false);
+        // Stop in the shear stage, a little after a checkpoint (rows written after it are dropped on resume).
+        REQUIRE_FALSE(part.run({}, [&] { return part.status().stage == 1 && (stoppedAt = part.simulation().steps()) % 1000 == 350; }));
+    }
+    TriaxialRun resumed(c, (d / "part").string(), true);
+    REQUIRE(resumed.run());
+    TriaxialRun whole(c, (d / "whole").string(), true);  // the finished run's final checkpoint
+    const auto& a = whole.simulation().bodies();
+    const auto& b = resumed.simulation().bodies();
+    bool same = a.size() == b.size();
+    for (std::size_t i = 0; same && i < a.size(); ++i) same = a[i].x == b[i].x && a[i].v == b[i].v && a[i].q.coeffs() == b[i].q.coeffs();
+    std::printf("resume: stopped at step %ld, resumed to %ld; final states %s; time series %s\n", stoppedAt, resumed.simulation().steps(),
+                same ? "bit-identical" : "DIFFER",
+                readAll(d / "whole" / "timeseries.csv") == readAll(d / "part" / "timeseries.csv") ? "identical" : "DIFFER");
+    CHECK(stoppedAt > 0);
+    CHECK(same);
+    CHECK(readAll(d / "whole" / "timeseries.csv") == readAll(d / "part" / "timeseries.csv"));
+    CHECK(readAll(d / "whole" / "summary.json") == readAll(d / "part" / "summary.json"));
+}
