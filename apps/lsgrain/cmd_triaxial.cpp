@@ -7,6 +7,7 @@
 #include "lsgrain/triaxial/triaxial_config.h"
 #include "lsgrain/triaxial/triaxial_run.h"
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 
@@ -28,6 +29,8 @@ void addTriaxialCommand(CLI::App& app)
         installInterruptHandler();
         TriaxialRun run(c, *out, *resume, printWarning);
         Progress progress("triaxial", 0);
+        const long steps0 = run.status().steps;
+        const auto t0 = std::chrono::steady_clock::now();
         const char* stages[] = {"isotropic compression", "triaxial shear", "done"};
         const bool done = run.run(
             [&](const TriaxialStatus& s) {
@@ -39,7 +42,11 @@ void addTriaxialCommand(CLI::App& app)
             },
             [] { return interrupted(); });
         if (!done) throw Error("interrupted at step " + std::to_string(run.status().steps) + ": checkpoint written, continue with --resume");
-        std::printf("triaxial: done in %ld steps; %s/summary.json, %s/timeseries.csv\n", run.status().steps, out->c_str(), out->c_str());
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double n = double(run.simulation().bodies().size()), steps = double(run.status().steps - steps0);
+        std::printf("triaxial: done at step %ld (%.0f steps this session in %.1f s: %.0f particle-steps/s with %zu particles); "
+                    "%s/summary.json, %s/timeseries.csv\n",
+                    run.status().steps, steps, wall, wall > 0 ? n * steps / wall : 0.0, run.simulation().bodies().size(), out->c_str(), out->c_str());
     });
 }
 

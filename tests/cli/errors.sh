@@ -82,5 +82,25 @@ pid=$!; sleep 2; kill -INT $pid; wait $pid; rc=$?
 if [ $rc -eq 130 ] && grep -q "interrupted" "$work/stderr" && [ -z "$(ls -A "$work/out")" ]; then ok "abrade interrupted: exit 130, nothing written"
 else bad "abrade interrupt: rc=$rc, $(cat "$work/stderr"), files: $(ls -A "$work/out")"; fi
 
+# Triaxial configs: one line naming the file and key, nothing written (the run folder is $work/out/run).
+T=$work/tx; mkdir -p "$T/empty"
+printf 'not a vdb' > "$T/broken.vdb"
+lib="[shapes]\nfiles = [\"$good\"]\n"
+printf "$lib[shear]\nstrain_rat = 0.01\n" > "$T/unknown.toml"
+printf "$lib[contact]\nkn = -4e6\n" > "$T/negative.toml"
+printf "[shapes]\nfiles = []\n" > "$T/nolib.toml"
+printf "[shapes]\nfiles = [\"empty\"]\n" > "$T/emptydir.toml"
+printf "[shapes]\nfiles = [\"broken.vdb\"]\n" > "$T/broken.toml"
+printf "$lib[output\n" > "$T/syntax.toml"
+expect_error "triaxial unknown key"  "unknown.toml: shear.strain_rat: unknown key"      triaxial "$T/unknown.toml" --out "$work/out/run"
+expect_error "triaxial negative kn"  "negative.toml: contact.kn: must lie in"           triaxial "$T/negative.toml" --out "$work/out/run"
+expect_error "triaxial no shapes"    "nolib.toml: shapes.files: the shape library is empty" triaxial "$T/nolib.toml" --out "$work/out/run"
+expect_error "triaxial empty folder" "emptydir.toml: shapes.files: .*holds no mesh"     triaxial "$T/emptydir.toml" --out "$work/out/run"
+expect_error "triaxial broken vdb"   "broken.vdb"                                       triaxial "$T/broken.toml" --out "$work/out/run"
+expect_error "triaxial syntax"       "syntax.toml:[0-9]+: "                             triaxial "$T/syntax.toml" --out "$work/out/run"
+expect_error "triaxial missing"      "nowhere.toml: cannot read"                        triaxial "$T/nowhere.toml" --out "$work/out/run"
+printf "$lib" > "$T/good.toml"
+expect_error "triaxial resume"       "no checkpoint to resume from"                     triaxial "$T/good.toml" --out "$work/out/run" --resume
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

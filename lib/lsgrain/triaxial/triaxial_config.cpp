@@ -2,6 +2,8 @@
 
 #include "lsgrain/error.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -80,8 +82,21 @@ TriaxialConfig readTriaxialConfig(const std::string& path)
         for (auto&& e : *f->as_array()) {
             const auto s = e.value<std::string>();
             if (!s) r.fail("shapes.files", "entries must be strings");
-            const std::filesystem::path p(*s);
-            c.files.push_back((p.is_absolute() ? p : dir / p).lexically_normal().string());
+            const std::filesystem::path p(*s), full = (p.is_absolute() ? p : dir / p).lexically_normal();
+            if (std::filesystem::is_directory(full)) {  // a folder: its meshes and .vdb files, sorted
+                std::vector<std::string> found;
+                for (const auto& e : std::filesystem::directory_iterator(full)) {
+                    std::string ext = e.path().extension().string();
+                    for (auto& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+                    if (e.is_regular_file() && (ext == ".vdb" || ext == ".stl" || ext == ".obj" || ext == ".ply" || ext == ".off"))
+                        found.push_back(e.path().string());
+                }
+                std::sort(found.begin(), found.end());
+                if (found.empty()) r.fail("shapes.files", full.string() + " holds no mesh or .vdb file");
+                c.files.insert(c.files.end(), found.begin(), found.end());
+            } else {
+                c.files.push_back(full.string());
+            }
         }
         if (c.files.empty()) r.fail("shapes.files", "the shape library is empty");
         c.grid = r.text(t, "shapes.", "grid", "", {});

@@ -25,7 +25,7 @@ constexpr std::uint64_t kRunMagic = 0x6c73677472693031ull;  // "lsgtri01"
 /// Run state beside the simulation's (plain data, saved in the checkpoint).
 struct RunState {
     int stage = 0;
-    double H0 = 0, V0 = 0, e0 = 0, phiPeak = 0, critPhi = 0, critE = 0, critQP = 0, maxInertial = 0;
+    double H0 = 0, V0 = 0, e0 = 0, phiPeak = 0, critPhi = 0, critE = 0, critQP = 0, maxInertial = 0, coreSolid = 0;
     long critN = 0, shearStart = 0;
     double endCompression[9] = {};  // walls xx yy zz, Love-Weber (Eq. 7) xx yy zz, with walls xx yy zz (Pa)
 };
@@ -48,6 +48,7 @@ struct TriaxialRun::Impl {
     double solidVolume = 0, d50 = 0, density = 0;
     WarningSink warn;
 
+    const Shape& shape(int i) const { return *shapes[std::size_t(i)]; }
     Eigen::Vector3d box() const
     {
         const auto& w = sim->walls();
@@ -106,6 +107,8 @@ struct TriaxialRun::Impl {
         j["time_s"] = sim->time();
         if (st.stage >= 1) {
             j["e0"] = st.e0;
+            j["solid_fraction_end_of_compression"] = 1 / (1 + st.e0);
+            j["core_solid_fraction_end_of_compression"] = st.coreSolid;  // bodies more than D50 from every wall
             const char* names[9] = {"wall_sxx_Pa", "wall_syy_Pa", "wall_szz_Pa", "love_weber_sxx_Pa", "love_weber_syy_Pa", "love_weber_szz_Pa",
                                     "love_weber_with_walls_sxx_Pa", "love_weber_with_walls_syy_Pa", "love_weber_with_walls_szz_Pa"};
             for (int k = 0; k < 9; ++k) j["end_of_compression"][names[k]] = st.endCompression[k];
@@ -173,6 +176,7 @@ struct TriaxialRun::Impl {
 
     void build(bool resume)
     {
+        if (resume && !std::filesystem::exists(dir + "/checkpoint.bin")) throw Error(dir + "/checkpoint.bin: no checkpoint to resume from");
         ShapeLibraryOptions so;
         so.grid = c.grid, so.scale = c.scale, so.density = c.density * c.densityScaling, so.nodes = c.nodes, so.resolution = c.resolution;
         so.units = parseLengthUnit(c.units);
@@ -237,6 +241,14 @@ struct TriaxialRun::Impl {
             st.endCompression[3 + a] = lw(a, a), st.endCompression[6 + a] = lww(a, a);
         }
         st.e0 = L.prod() / solidVolume - 1;
+        // Solid fraction away from the walls: the bodies whose centroid lies more than D50 inside
+        // every wall, over that inner box (centroid counting estimates the bulk value).
+        const Eigen::Vector3d lo(sim->walls()[0].point.x(), sim->walls()[2].point.y(), sim->walls()[4].point.z());
+        const Eigen::Vector3d inner = L - Eigen::Vector3d::Constant(2 * d50);
+        double core = 0;
+        for (const Body& b : sim->bodies())
+            if (((b.x - lo).array() > d50).all() && ((b.x - lo).array() < (L.array() - d50)).all()) core += shape(b.shape).volume();
+        st.coreSolid = inner.minCoeff() > 0 ? core / inner.prod() : 0;
         st.H0 = L.z(), st.V0 = L.prod(), st.stage = 1, st.shearStart = sim->steps();
         sim->setFriction(c.friction);
         for (int k = 0; k < 6; ++k) sim->wall(k).friction = c.wallFriction;
