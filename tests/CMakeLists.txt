@@ -23,11 +23,13 @@ add_executable(lsgrain_tests
   test_dem_vtk.cpp
   test_dem_boundary.cpp
   test_triaxial.cpp
+  test_triaxial_shapes.cpp
   dem_support.cpp
 )
 target_link_libraries(lsgrain_tests PRIVATE lsgrain::lsgrain Catch2::Catch2)
 target_compile_definitions(lsgrain_tests PRIVATE
-  LSGRAIN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  LSGRAIN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+  LSGRAIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Fast tests run by default; [long] ones carry the ctest label "long" (ctest -L long).
 catch_discover_tests(lsgrain_tests TEST_SPEC "~[long]" PROPERTIES LABELS unit)

@@ -77,7 +77,10 @@ TEST_CASE("VTK snapshots: bodies in world space, contacts as lines with forces, 
     sim.computeForces();
     const auto dir = std::filesystem::temp_directory_path() / "lsgrain-test-vtk";
     std::filesystem::remove_all(dir);
-    VtkSnapshots out(dir.string(), sim.shapes());
+    VtkSnapshots out(dir.string(), sim.shapes(), 0.0);  // every voxel's polygon: vertices on the zero level
+    const VtkSnapshots adaptive((dir / "adaptive").string(), sim.shapes());
+    std::printf("VTK snapshots: %zu triangles per sphere, %zu with the default adaptivity\n", out.triangles(), adaptive.triangles());
+    CHECK(adaptive.triangles() < out.triangles() / 2);
     out.write(sim);
     sim.run(10);
     out.write(sim);

@@ -10,14 +10,18 @@
 
 namespace lsgrain {
 
-VtkSnapshots::VtkSnapshots(std::string dir, const std::vector<std::shared_ptr<const Shape>>& shapes) : dir_(std::move(dir))
+VtkSnapshots::VtkSnapshots(std::string dir, const std::vector<std::shared_ptr<const Shape>>& shapes, double adaptivity)
+    : dir_(std::move(dir))
 {
     std::error_code ec;
     std::filesystem::create_directories(dir_, ec);
     if (ec || !std::filesystem::is_directory(dir_)) throw Error(dir_ + ": cannot create the snapshot folder");
     for (const auto& s : shapes) {
-        Mesh m = levelSetToMesh(s->grid());
+        // Adaptive meshing (merging flat regions) keeps snapshots of many bodies small: at D/50 a
+        // ballast particle's full mesh has ~30k triangles, ~2 MB per body and snapshot.
+        Mesh m = levelSetToMesh(s->grid(), 0.0, adaptivity);
         for (auto& v : m.vertices) v = s->rotation().transpose() * (v - s->centre());
+        triangles_ += m.triangles.size();
         meshes_.push_back(std::move(m));
     }
 }

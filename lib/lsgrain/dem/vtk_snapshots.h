@@ -18,8 +18,11 @@ namespace lsgrain {
 
 class VtkSnapshots {
 public:
-    /// Meshes each shape's zero level once (in its body frame). Throws for an unwritable dir.
-    VtkSnapshots(std::string dir, const std::vector<std::shared_ptr<const Shape>>& shapes);
+    /// Meshes each shape's zero level once (in its body frame; `adaptivity` as in levelSetToMesh:
+    /// 0 = every voxel; the default 0.05 gives ~5x fewer on a ballast particle). Throws for an unwritable dir.
+    VtkSnapshots(std::string dir, const std::vector<std::shared_ptr<const Shape>>& shapes, double adaptivity = 0.05);
+    /// Triangles over all shapes' meshes (one of each).
+    std::size_t triangles() const { return triangles_; }
     void write(const Simulation& sim);
     int count() const { return int(times_.size()); }
     /// The times written so far (s); restore() continues a series after a resume.
@@ -30,6 +33,7 @@ private:
     std::string dir_;
     std::vector<Mesh> meshes_;
     std::vector<double> times_;
+    std::size_t triangles_ = 0;
 };
 
 }  // namespace lsgrain

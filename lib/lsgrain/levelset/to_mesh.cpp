@@ -4,12 +4,12 @@
 
 namespace lsgrain {
 
-Mesh levelSetToMesh(const openvdb::FloatGrid& grid, double isovalue)
+Mesh levelSetToMesh(const openvdb::FloatGrid& grid, double isovalue, double adaptivity)
 {
     std::vector<openvdb::Vec3s> points;
     std::vector<openvdb::Vec3I> tris;
     std::vector<openvdb::Vec4I> quads;
-    openvdb::tools::volumeToMesh(grid, points, tris, quads, isovalue, 0.0);
+    openvdb::tools::volumeToMesh(grid, points, tris, quads, isovalue, adaptivity);
     Mesh m;
     m.vertices.reserve(points.size());
     for (const auto& p : points) m.vertices.emplace_back(p[0], p[1], p[2]);

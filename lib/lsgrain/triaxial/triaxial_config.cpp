@@ -77,6 +77,7 @@ TriaxialConfig readTriaxialConfig(const std::string& path)
     {
         const auto& t = r.table(root, "shapes");
         r.onlyKeys(t, "shapes.", {"files", "grid", "copies", "count", "scale", "density", "nodes", "resolution", "units"});
+        c.grid = r.text(t, "shapes.", "grid", "", {});
         const auto* f = t.get("files");
         if (!f || !f->is_array()) r.fail("shapes.files", "a list of mesh or .vdb files is required");
         for (auto&& e : *f->as_array()) {
@@ -88,7 +89,8 @@ TriaxialConfig readTriaxialConfig(const std::string& path)
                 for (const auto& e : std::filesystem::directory_iterator(full)) {
                     std::string ext = e.path().extension().string();
                     for (auto& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
-                    if (e.is_regular_file() && (ext == ".vdb" || ext == ".stl" || ext == ".obj" || ext == ".ply" || ext == ".off"))
+                    const bool mesh = ext == ".stl" || ext == ".obj" || ext == ".ply" || ext == ".off";
+                    if (e.is_regular_file() && (ext == ".vdb" || (mesh && c.grid.empty())))  // with a grid name: the .vdb files
                         found.push_back(e.path().string());
                 }
                 std::sort(found.begin(), found.end());
@@ -99,7 +101,6 @@ TriaxialConfig readTriaxialConfig(const std::string& path)
             }
         }
         if (c.files.empty()) r.fail("shapes.files", "the shape library is empty");
-        c.grid = r.text(t, "shapes.", "grid", "", {});
         c.copies = int(r.integer(t, "shapes.", "copies", 1, 1, 1000000));
         c.count = int(r.integer(t, "shapes.", "count", 0, 0, 10000000));
         c.scale = r.num(t, "shapes.", "scale", 1, 0, 1e6, true);

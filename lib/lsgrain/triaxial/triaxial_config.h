@@ -11,7 +11,8 @@ namespace lsgrain {
 
 struct TriaxialConfig {
     // [shapes]
-    std::vector<std::string> files;  ///< meshes (STL/OBJ/PLY/OFF) or .vdb level sets, or folders of them (relative to the config)
+    std::vector<std::string> files;  ///< meshes (STL/OBJ/PLY/OFF) or .vdb level sets, or folders of them (relative to the
+                                     ///< config; a folder gives only its .vdb files when `grid` is set)
     std::string grid;                ///< grid name to take from .vdb files ("" = the first level set)
     int copies = 1;                  ///< bodies per shape (or `count` in total, cycling through the shapes)
     int count = 0;

@@ -72,7 +72,8 @@ struct TriaxialRun::Impl {
         const Eigen::Matrix3d s = loveWeber(false);
         Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(0.5 * (s + s.transpose()));
         const Eigen::Vector3d ev = es.eigenvalues();  // ascending: sigma3, sigma2, sigma1
-        const double p = ev.sum() / 3, q = ev[2] - ev[0], phi = ev[2] + ev[0] > 0 ? std::asin(q / (ev[2] + ev[0])) * 180 / M_PI : 0;
+        const double p = ev.sum() / 3, q = ev[2] - ev[0];
+        const double phi = ev[2] + ev[0] > 0 ? std::asin(std::min(1.0, q / (ev[2] + ev[0]))) * 180 / M_PI : 0;  // loose states: sigma3 < 0
         const double eps1 = st.H0 > 0 ? (st.H0 - L.z()) / st.H0 : 0, epsV = st.V0 > 0 ? std::log(st.V0 / L.prod()) : 0;
         const double e = L.prod() / solidVolume - 1;
         int pp = 0;

@@ -1,0 +1,86 @@
+// [long] The paper's trend (Fig. 10) at small scale: the bundled ballast-like particles, fresh and
+// abraded to 30 % by Firey's law, and level-set spheres, each as a 96-particle specimen taken
+// through isotropic compression (100 kPa) and shear to 55 % at an inertial number ~1e-3.
+// Runs are deterministic (seeded, thread-count independent), so the ordering checked here is
+// a property of these specimens, not a random draw; with 96 particles the values themselves carry
+// the scatter of a small specimen (the paper: 15,000).
+#include "lsgrain/abrasion/abrade_levels.h"
+#include "lsgrain/io/vdb_file.h"
+#include "lsgrain/mesh/load_mesh.h"
+#include "lsgrain/particle.h"
+#include "lsgrain/triaxial/triaxial_run.h"
+
+#include "dem_support.h"
+
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+using namespace lsgrain;
+namespace fs = std::filesystem;
+
+namespace {
+
+nlohmann::json runSpecimen(TriaxialConfig c, const fs::path& dir)
+{
+    c.count = 96, c.nodes = 1000;
+    c.law.mode = LinearLawParams::Mode::deepest;
+    c.law.restitution = 0.5;
+    c.friction = 0.5;
+    c.solidFraction = 0.04, c.stressTolerance = 0.02, c.kineticRatio = 1e-8;
+    c.axialStrain = 0.55, c.servoMaxSpeed = 0.2, c.localDamping = 0.3;
+    c.outputEvery = 1000, c.checkpointEvery = 1000000;
+    fs::remove_all(dir);
+    TriaxialRun run(c, dir.string(), false);
+    REQUIRE(run.run());
+    std::ifstream f(dir / "summary.json");
+    return nlohmann::json::parse(f);
+}
+
+}  // namespace
+
+TEST_CASE("triaxial: fresh ballast shapes are stronger than abraded ones and than spheres", "[triaxial][long]")
+{
+    const fs::path root = fs::temp_directory_path() / "lsgrain-test-triaxial-shapes";
+    fs::create_directories(root / "abraded");
+    std::vector<std::string> vdbs;
+    for (int k = 0; k < 12; ++k) {
+        char name[64];
+        std::snprintf(name, sizeof name, "ballast_%03d", k);
+        const auto grid = makeParticle(loadMesh(std::string(LSGRAIN_SOURCE_DIR) + "/assets/particles/" + name + ".stl"), {});
+        AbrasionOptions ao;
+        ao.levelsPct = {30};
+        const auto levels = abradeToLevels(*grid, ao);
+        openvdb::GridPtrVec out;
+        for (const auto& l : levels) {
+            l.grid->setName(levelName(l.targetPct));
+            out.push_back(l.grid);
+        }
+        vdbs.push_back((root / "abraded" / (std::string(name) + ".vdb")).string());
+        writeVdb(vdbs.back(), out);
+    }
+    TriaxialConfig fresh, abraded, spheres;
+    fresh.files = abraded.files = vdbs;
+    fresh.grid = "A00.0", abraded.grid = "A30.0";
+    fresh.densityScaling = abraded.densityScaling = 100, fresh.strainRate = abraded.strainRate = 0.014;  // I ~ 1e-3
+    auto sphere = test::sphereGrid(0.01, 12.5);  // D = 20 mm, D/25
+    sphere->setName("sphere");
+    writeVdb((root / "sphere.vdb").string(), {sphere});
+    spheres.files = {(root / "sphere.vdb").string()};
+    spheres.strainRate = 0.2;  // I ~ 7e-4 at density 2700
+    const auto f = runSpecimen(fresh, root / "fresh"), a = runSpecimen(abraded, root / "abraded_run"), s = runSpecimen(spheres, root / "spheres");
+    for (const auto& [name, j] : {std::pair{"fresh", f}, {"abraded 30 %", a}, {"spheres", s}})
+        std::printf("triaxial, 96 %s: e0 %.3f (core solid fraction %.3f), phi_peak %.1f deg, phi_c %.1f deg, e_c %.3f, max I %.1e\n", name,
+                    double(j.at("e0")), double(j.at("core_solid_fraction_end_of_compression")), double(j.at("phi_peak_deg")),
+                    double(j.at("critical_state").at("phi_c_deg")), double(j.at("critical_state").at("e_c")), double(j.at("max_inertial_number")));
+    const double phiF = f.at("critical_state").at("phi_c_deg"), phiA = a.at("critical_state").at("phi_c_deg"),
+                 phiS = s.at("critical_state").at("phi_c_deg");
+    CHECK(phiF > phiA);  // Fig. 10a: phi_c falls with abrasion
+    CHECK(phiF > phiS);  // angular shapes interlock
+    CHECK(double(f.at("critical_state").at("e_c")) > double(a.at("critical_state").at("e_c")));  // Fig. 10b
+    CHECK(double(f.at("e0")) > double(a.at("e0")));
+    CHECK(double(f.at("max_inertial_number")) < 1.5e-3);
+    fs::remove_all(root);
+}
