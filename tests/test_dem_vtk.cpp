@@ -44,9 +44,10 @@ Vtp readVtp(const std::string& path)
         std::memcpy(&bytes, all.data() + off, 8);
         std::vector<double> out;
         const char* p = all.data() + off + 8;
-        const std::size_t size = type == "Int32" ? 4 : 8;
+        const std::size_t size = type == "Int32" || type == "Float32" ? 4 : 8;
         for (std::size_t k = 0; k < bytes / size; ++k) {
             if (type == "Float64") out.push_back(reinterpret_cast<const double*>(p)[k]);
+            else if (type == "Float32") out.push_back(double(reinterpret_cast<const float*>(p)[k]));
             else if (type == "Int64") out.push_back(double(reinterpret_cast<const std::int64_t*>(p)[k]));
             else out.push_back(double(reinterpret_cast<const std::int32_t*>(p)[k]));
         }
@@ -96,12 +97,13 @@ TEST_CASE("VTK snapshots: bodies in world space, contacts as lines with forces, 
         const Eigen::Vector3d x(P[3 * k], P[3 * k + 1], P[3 * k + 2]);
         worst = std::max(worst, std::abs((x - sim.bodies()[k < half ? 0 : 1].x).norm() - R));
     }
-    CHECK(worst < 0.1 * R / 25);
+    CHECK(worst < 0.1 * R / 25);  // (Float32 positions: 1e-7 relative, far below)
     // The second body's velocity field is v + w x r at its vertices.
     const long k = bodies.points - 1;
     const Body& last = sim.bodies()[1];
     const Eigen::Vector3d u = last.v + last.w.cross(Eigen::Vector3d(P[3 * k], P[3 * k + 1], P[3 * k + 2]) - last.x);
-    for (int c = 0; c < 3; ++c) CHECK(bodies.arrays.at("velocity_m_per_s")[std::size_t(3 * k + c)] == Approx(u[c]).margin(1e-12));
+    // Float32 in the file: 7 digits.
+    for (int c = 0; c < 3; ++c) CHECK(bodies.arrays.at("velocity_m_per_s")[std::size_t(3 * k + c)] == Approx(u[c]).epsilon(1e-6).margin(1e-9));
 
     const Vtp contacts = readVtp((dir / "contacts_000001.vtp").string());
     REQUIRE(contacts.lines == long(sim.contacts().size()));

@@ -53,6 +53,7 @@ void VtkSnapshots::write(const Simulation& sim)
             }
         }
         VtpFile f;
+        f.singlePrecision(true);  // the largest file: meshes of every body
         f.points(std::move(xyz));
         f.polys(std::move(conn), std::move(offs));
         f.pointData("velocity_m_per_s", std::move(vel), 3);

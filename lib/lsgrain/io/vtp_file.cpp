@@ -47,11 +47,19 @@ void VtpFile::cellData(const std::string& name, std::vector<std::int32_t> v)
 
 void VtpFile::write(const std::string& path) const
 {
+    auto narrow = [](const std::vector<char>& doubles) {  // Float64 bytes -> Float32 bytes
+        std::vector<double> d(doubles.size() / sizeof(double));
+        if (!d.empty()) std::memcpy(d.data(), doubles.data(), doubles.size());
+        return bytesOf(std::vector<float>(d.begin(), d.end()));
+    };
     std::vector<Array> all;
     all.push_back({"Points", "points", "Float64", 3, bytesOf(points_)});
     all.push_back({"Cells", "connectivity", "Int64", 1, bytesOf(conn_)});
     all.push_back({"Cells", "offsets", "Int64", 1, bytesOf(offs_)});
     for (const auto& a : arrays_) all.push_back(a);
+    if (single_)
+        for (auto& a : all)
+            if (a.type == "Float64") a.type = "Float32", a.bytes = narrow(a.bytes);
     std::string xml = "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" "
                       "header_type=\"UInt64\">\n <PolyData>\n";
     const std::string cellKind = lines_ ? "Lines" : "Polys";

@@ -19,6 +19,8 @@ public:
     void pointData(const std::string& name, std::vector<double> values, int components = 1);
     void cellData(const std::string& name, std::vector<double> values, int components = 1);
     void cellData(const std::string& name, std::vector<std::int32_t> values);
+    /// Store points and real arrays as Float32 (half the size; ~7 digits, enough to look at).
+    void singlePrecision(bool on) { single_ = on; }
     /// Throws lsgrain::Error when the file cannot be written.
     void write(const std::string& path) const;
 
@@ -30,7 +32,7 @@ private:
     };
     std::vector<double> points_;
     std::vector<std::int64_t> conn_, offs_;
-    bool lines_ = false;
+    bool lines_ = false, single_ = false;
     std::vector<Array> arrays_;
 };
 
