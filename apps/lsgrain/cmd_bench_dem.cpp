@@ -47,7 +47,7 @@ double currentRssMb()
 }
 
 struct Options {
-    int n = 100, steps = 300, threads = 1;
+    int n = 100, steps = 300, threads = 1, nodes = 2000;
     double margin = 1;
     std::string shared = "../shared", mode = "deepest";
     bool yade = true;
@@ -83,13 +83,13 @@ void benchDem(const Options& o)
     const double rss0 = currentRssMb();
     const Mesh mesh = superellipsoidMesh(0.5 * D * Eigen::Vector3d(1, 0.8, 0.6), 0.5, 0.5, 400);
     const auto grid = levelSetFromMesh(mesh, D / 50, 3);
-    auto shape = std::make_shared<const Shape>(Shape::fromLevelSet(*grid, {2650, 2000, 1}));
+    auto shape = std::make_shared<const Shape>(Shape::fromLevelSet(*grid, {2650, o.nodes, 1}));
     const double tShape = since(t0), rssShape = currentRssMb();
     LinearLawParams p;
     p.mode = o.mode == "node" ? LinearLawParams::Mode::node : o.mode == "traction" ? LinearLawParams::Mode::traction
                                                                                     : LinearLawParams::Mode::deepest;
     p.kn = p.ks = 4e6;
-    p.knArea = p.ksArea = 4e6 * 2000 / 3.0e-4;  // traction: the same stiffness spread over ~the surface area
+    p.knArea = p.ksArea = 4e6 * o.nodes / 3.0e-4;  // traction: the same stiffness spread over ~the surface area
     SimulationOptions so;
     so.gravity = Eigen::Vector3d(0, 0, -9.81);
     so.friction = 0.5;
@@ -175,6 +175,7 @@ void addDemBench(CLI::App& bench)
     cmd->add_option("--shared", o->shared, "the shared folder holding bench/yade");
     cmd->add_option("--law", o->mode, "contact law mode: deepest (as YADE), node or traction")
         ->check(CLI::IsMember({"deepest", "node", "traction"}));
+    cmd->add_option("--nodes", o->nodes, "surface nodes per shape (YADE runs with 2000)")->check(CLI::Range(10, 1000000));
     cmd->add_option("--margin", o->margin, "node-list margin, voxels")->check(CLI::Range(0.05, 10.0));
     cmd->add_flag("!--no-yade", o->yade, "skip the YADE run");
     cmd->callback([o] { benchDem(*o); });
