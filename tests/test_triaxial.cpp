@@ -85,6 +85,23 @@ TEST_CASE("triaxial config: unknown keys, bad values, empty libraries are errors
     CHECK_FALSE(fs::exists(d / "run"));
 }
 
+TEST_CASE("the example configs parse with the values they state", "[triaxial]")
+{
+    const std::string ex = std::string(LSGRAIN_SOURCE_DIR) + "/docs/examples/";
+    const TriaxialConfig paper = readTriaxialConfig(ex + "paper.toml");
+    CHECK(paper.count == 15000);
+    CHECK(paper.law.kn == 4e6);
+    CHECK(paper.law.ks == 4e6);
+    CHECK(paper.friction == 0.5);
+    CHECK(paper.strainRate == 0.01);
+    CHECK(paper.axialStrain == 0.55);
+    CHECK(paper.confining == 1e5);
+    CHECK(paper.kineticRatio == 1e-10);
+    const TriaxialConfig small = readTriaxialConfig(ex + "triaxial_small.toml");
+    CHECK(small.files.size() == 12);
+    for (const auto& f : small.files) CHECK(fs::exists(f));  // the bundled assets
+}
+
 TEST_CASE("triaxial on level-set spheres: Love-Weber agrees with the walls at the end of compression", "[triaxial]")
 {
     const fs::path d = scratch("spheres");

@@ -10,6 +10,8 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
 namespace lsgrain::cli {
 
@@ -44,6 +46,13 @@ void addTriaxialCommand(CLI::App& app)
         if (!done) throw Error("interrupted at step " + std::to_string(run.status().steps) + ": checkpoint written, continue with --resume");
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const double n = double(run.simulation().bodies().size()), steps = double(run.status().steps - steps0);
+        std::ifstream sf(*out + "/summary.json");
+        const nlohmann::json sj = nlohmann::json::parse(sf);
+        const nlohmann::json cs = sj.value("critical_state", nlohmann::json::object());
+        std::printf("triaxial: e0 %.4f, phi_peak %.2f deg, phi_c %s deg, e_c %s (critical state: mean over eps1 >= 0.4)\n",
+                    sj.value("e0", 0.0), sj.value("phi_peak_deg", 0.0),
+                    cs.contains("phi_c_deg") ? std::to_string(double(cs["phi_c_deg"])).c_str() : "- (not reached)",
+                    cs.contains("e_c") ? std::to_string(double(cs["e_c"])).c_str() : "-");
         std::printf("triaxial: done at step %ld (%.0f steps this session in %.1f s: %.0f particle-steps/s with %zu particles); "
                     "%s/summary.json, %s/timeseries.csv\n",
                     run.status().steps, steps, wall, wall > 0 ? n * steps / wall : 0.0, run.simulation().bodies().size(), out->c_str(), out->c_str());
