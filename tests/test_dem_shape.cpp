@@ -1,4 +1,5 @@
 // LS-DEM Shape (dem/shape.h): principal frame, mass properties, surface nodes, trilinear sampling.
+#include "dem_support.h"
 #include "lsgrain/dem/shape.h"
 
 #include <catch2/catch.hpp>
@@ -6,36 +7,10 @@
 #include <cmath>
 #include <cstdio>
 #include <openvdb/tools/LevelSetSphere.h>
-#include <openvdb/tools/SignedFloodFill.h>
 
 namespace {
 
 constexpr double kRho = 2700;
-
-/// Ellipsoid level set with semi-axes a, b, c along the columns of Q, centred at ctr; values are
-/// the first-order distance (F - 1)/|grad F| (exact on the surface, within 0.1 voxel in the band).
-openvdb::FloatGrid::Ptr ellipsoid(const Eigen::Vector3d& axes, const Eigen::Matrix3d& Q, const Eigen::Vector3d& ctr, double dx)
-{
-    openvdb::initialize();
-    auto g = openvdb::FloatGrid::create(float(3 * dx));
-    g->setTransform(openvdb::math::Transform::createLinearTransform(dx));
-    g->setGridClass(openvdb::GRID_LEVEL_SET);
-    auto acc = g->getAccessor();
-    const int n = int(std::ceil((axes.maxCoeff() + 4 * dx) / dx));
-    const Eigen::Vector3i c0 = (ctr / dx).array().round().cast<int>();  // the box around the centre holds the band
-    for (int i = c0.x() - n; i <= c0.x() + n; ++i)
-        for (int j = c0.y() - n; j <= c0.y() + n; ++j)
-            for (int k = c0.z() - n; k <= c0.z() + n; ++k) {
-                const Eigen::Vector3d x = Eigen::Vector3d(i, j, k) * dx, y = Q.transpose() * (x - ctr);
-                const Eigen::Vector3d q = y.cwiseQuotient(axes);
-                const double F = std::sqrt(q.squaredNorm());
-                const Eigen::Vector3d gradF = y.cwiseQuotient(axes.cwiseProduct(axes)) / F;
-                const double d = (F - 1) / gradF.norm();
-                if (std::abs(d) < 3 * dx) acc.setValue(openvdb::Coord(i, j, k), float(d));
-            }
-    openvdb::tools::signedFloodFill(g->tree());
-    return g;
-}
 
 }  // namespace
 
@@ -100,7 +75,7 @@ TEST_CASE("Shape of a rotated ellipsoid: principal frame along its axes", "[dem]
     const Eigen::Vector3d axes(0.03, 0.02, 0.01);
     const Eigen::Matrix3d Q = (Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX())).toRotationMatrix();
     const Eigen::Vector3d ctr(0.004, -0.002, 0.001);
-    auto g = ellipsoid(axes, Q, ctr, 0.0006);
+    auto g = test::ellipsoidGrid(axes, Q, ctr, 0.0006);
     const lsgrain::Shape s = lsgrain::Shape::fromLevelSet(*g, {kRho, 1500, 7});
     const double m = kRho * 4.0 / 3.0 * M_PI * axes.prod();
     const Eigen::Vector3d I(m / 5 * (axes[1] * axes[1] + axes[2] * axes[2]), m / 5 * (axes[0] * axes[0] + axes[2] * axes[2]),

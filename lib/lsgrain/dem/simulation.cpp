@@ -91,8 +91,9 @@ double Simulation::motion(int i, const Eigen::Vector3d& x0, const Eigen::Quatern
 void Simulation::updateContactList()
 {
     const double skin = broad_.skin();
-    std::vector<Eigen::Vector3d> x(bodies_.size());
-    std::vector<double> r(bodies_.size());
+    std::vector<Eigen::Vector3d>& x = centres_;  // kept between steps: no allocation per step
+    std::vector<double>& r = radii_;
+    x.resize(bodies_.size()), r.resize(bodies_.size());
     for (std::size_t i = 0; i < bodies_.size(); ++i) x[i] = bodies_[i].x, r[i] = shape(bodies_[i].shape).boundingRadius();
     bool wallsMoved = wallPoint0_.size() != walls_.size();
     for (std::size_t w = 0; w < walls_.size() && !wallsMoved; ++w)

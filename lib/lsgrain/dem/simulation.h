@@ -121,7 +121,8 @@ private:
     std::vector<ContactRecord> records_;
     std::vector<Eigen::Vector3d> wallPoint0_, wallNormal0_;
     std::vector<Pose> poses_;
-    std::vector<double> stiffness_;
+    std::vector<double> stiffness_, radii_;
+    std::vector<Eigen::Vector3d> centres_;
     BroadPhase broad_{1.0};
     double dt_ = 0, time_ = 0, elastic_ = 0, margin_ = 0;
     long steps_ = 0, samples_ = 0, pairs_ = 0, nodeListBuilds_ = 0;
