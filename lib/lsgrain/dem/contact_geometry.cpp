@@ -24,8 +24,9 @@ void addNode(NodeSums& out, double w, double d, const Eigen::Vector3d& n, const 
 long nodesInShape(const Shape& a, const Pose& pa, const Shape& b, const Pose& pb, ShapeAccessor& accB, const NodeList& list,
                   double moved, NodeWeight weight, const Eigen::Vector3d& c, NodeSums& out)
 {
-    const Eigen::Matrix3d T = pb.R.transpose() * pa.R;  // a's body frame -> b's body frame
-    const Eigen::Vector3d t = pb.R.transpose() * (pa.x - pb.x);
+    // a's body frame -> b's index space in one affine map; index gradients -> world normals in another.
+    const Eigen::Matrix3d M = b.indexMatrix() * pb.R.transpose() * pa.R, N = pb.R * b.indexMatrix().transpose();
+    const Eigen::Vector3d m = b.indexMatrix() * (pb.R.transpose() * (pa.x - pb.x)) + b.indexOffset();
     const auto& nodes = a.nodes();
     double phi;
     Eigen::Vector3d g;
@@ -33,16 +34,16 @@ long nodesInShape(const Shape& a, const Pose& pa, const Shape& b, const Pose& pb
     for (const NearNode& nn : list) {
         if (nn.gap >= moved) break;
         const SurfaceNode& node = nodes[nn.index];
-        const Eigen::Vector3d y = T * node.x + t;
         ++samples;
-        if (!sampleShape(b, accB, y, phi, g, true)) {
+        if (!sampleIndex(b, accB, M * node.x + m, phi, g, true)) {
             if (phi < 0) out.deep = true;
             continue;
         }
         if (phi >= 0) continue;
-        const double gn = g.norm();
+        const Eigen::Vector3d n = N * g;
+        const double gn = n.norm();
         if (!(gn > 0)) continue;
-        addNode(out, weight == NodeWeight::area ? node.area : 1.0, -phi, pb.R * (g / gn), pa.x + pa.R * node.x, c);
+        addNode(out, weight == NodeWeight::area ? node.area : 1.0, -phi, n / gn, pa.x + pa.R * node.x, c);
     }
     return samples;
 }

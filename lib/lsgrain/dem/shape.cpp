@@ -173,7 +173,15 @@ Shape Shape::fromLevelSet(const openvdb::FloatGrid& grid, const ShapeOptions& o)
 bool sampleShape(const Shape& shape, ShapeAccessor& acc, const Eigen::Vector3d& y, double& phi, Eigen::Vector3d& gradient,
                  bool insideOnly)
 {
-    const Eigen::Vector3d ijk = shape.indexMatrix() * y + shape.indexOffset();
+    Eigen::Vector3d g;
+    const bool active = sampleIndex(shape, acc, shape.indexMatrix() * y + shape.indexOffset(), phi, g, insideOnly);
+    if (active && (!insideOnly || phi < 0)) gradient = shape.indexMatrix().transpose() * g;  // chain rule: index -> body frame
+    if (!active) gradient.setZero();
+    return active;
+}
+
+bool sampleIndex(const Shape&, ShapeAccessor& acc, const Eigen::Vector3d& ijk, double& phi, Eigen::Vector3d& gradient, bool insideOnly)
+{
     const openvdb::Coord c0(int(std::floor(ijk.x())), int(std::floor(ijk.y())), int(std::floor(ijk.z())));
     const double fx = ijk.x() - c0.x(), fy = ijk.y() - c0.y(), fz = ijk.z() - c0.z();
     double v[2][2][2];
@@ -217,7 +225,7 @@ bool sampleShape(const Shape& shape, ShapeAccessor& acc, const Eigen::Vector3d& 
     if (insideOnly && phi >= 0) return true;
     const Eigen::Vector3d gIndex(e1 - e0, lerp(e[0][1] - e[0][0], e[1][1] - e[1][0], fx),
                                  lerp(lerp(dz[0][0], dz[0][1], fy), lerp(dz[1][0], dz[1][1], fy), fx));
-    gradient = shape.indexMatrix().transpose() * gIndex;  // chain rule: index -> body frame
+    gradient = gIndex;
     return true;
 }
 

@@ -70,6 +70,10 @@ private:
 /// copy; the accessor is the unregistered kind, cheap to make per task). Returns false where none of
 /// the 8 voxels is in the narrow band (phi is then the background value, +-band width: a bound).
 using ShapeAccessor = openvdb::FloatGrid::ConstUnsafeAccessor;
+/// The same at index-space position ijk = indexMatrix() * y + indexOffset(); the gradient is in
+/// index space (multiply by indexMatrix()^T for the body frame).
+bool sampleIndex(const Shape& shape, ShapeAccessor& acc, const Eigen::Vector3d& ijk, double& phi, Eigen::Vector3d& gradientIndex,
+                 bool insideOnly = false);
 /// insideOnly: compute the gradient only where phi < 0 (else it is left unset).
 bool sampleShape(const Shape& shape, ShapeAccessor& acc, const Eigen::Vector3d& y, double& phi, Eigen::Vector3d& gradient,
                  bool insideOnly = false);
