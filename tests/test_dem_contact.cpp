@@ -206,10 +206,12 @@ TEST_CASE("two spheres head-on and oblique: linear and angular momentum conserve
     const auto s = test::shapeOf(*test::sphereGrid(R), 2000);
     for (const double offset : {0.0, 0.6 * R}) {
         for (const Mode mode : {Mode::node, Mode::deepest}) {
+          for (const bool both : {true, false}) {
             LinearLawParams p;
             p.mode = mode;
             p.dampingRatio = 0.1;
             SimulationOptions o;
+            o.bothDirections = both;
             o.dt = 2e-7;
             o.friction = 0.5;
             Simulation sim({s}, std::make_shared<LinearContactLaw>(p), o);
@@ -224,13 +226,14 @@ TEST_CASE("two spheres head-on and oblique: linear and angular momentum conserve
             for (int k = 0; k < 20000 && !(touching > 0 && sim.contacts().empty()); ++k) sim.step(), touching += !sim.contacts().empty();
             const Momenta m1 = momenta(sim);
             const double dP = (m1.P - m0.P).norm() / m0.scaleP, dL = (m1.L - m0.L).norm() / m0.scaleL;
-            std::printf("two spheres, offset %.1f R, %s mode: %ld steps in contact, |dP|/sum|p| %.1e, |dL|/sum|l| %.1e, v_a %.3f %.3f %.3f\n",
-                        offset / R, mode == Mode::node ? "node" : "deepest", touching, dP, dL, sim.bodies()[0].v.x(),
+            std::printf("two spheres, offset %.1f R, %s mode, %s: %ld steps in contact, |dP|/sum|p| %.1e, |dL|/sum|l| %.1e, v_a %.3f %.3f %.3f\n",
+                        offset / R, mode == Mode::node ? "node" : "deepest", both ? "both directions" : "one direction", touching, dP, dL, sim.bodies()[0].v.x(),
                         sim.bodies()[0].v.y(), sim.bodies()[0].v.z());
             REQUIRE(touching > 100);
             CHECK(sim.contacts().empty());  // they separated
             CHECK(dP < 1e-10);  // equal and opposite forces, moments about one point: rounding only
             CHECK(dL < 1e-10);
+          }
         }
     }
 }

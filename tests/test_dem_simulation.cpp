@@ -195,6 +195,8 @@ TEST_CASE("same forces whatever the body order; 1 and 2 threads give identical t
     o.localDamping = 0.1;
     o.initialOverlap = 0.25;
     const int n = 64;
+    for (const bool both : {true, false}) {
+    o.bothDirections = both;  // false: one body's nodes per pair, chosen by radius and centroid, not by order
     Simulation fwd = packing(n, p, o), rev = packing(n, p, o, true);
     fwd.computeForces(), rev.computeForces();
     double worst = 0, scale = 0;
@@ -210,11 +212,14 @@ TEST_CASE("same forces whatever the body order; 1 and 2 threads give identical t
     int pairs = 0, exact = 0;
     for (const ContactRecord& c : fwd.contacts())
         if (c.b >= 0) ++pairs, exact += pairForce.count({c.a, c.b}) && pairForce[{c.a, c.b}] == -(c.fn + c.ft);
-    std::printf("body order reversed: %d body pairs, %d with bit-identical (negated) forces; max |F - F_rev| on a body %.2e of max %.2e N\n",
-                pairs, exact, worst, scale);
+    std::printf("body order reversed (%s): %d body pairs, %d with bit-identical (negated) forces; max |F - F_rev| on a body %.2e of "
+                "max %.2e N\n",
+                both ? "both directions" : "one direction", pairs, exact, worst, scale);
     REQUIRE(pairs > 20);
     CHECK(exact == pairs);
     CHECK(worst <= 1e-13 * scale);  // a body's sum runs over its contacts in another order: rounding
+    }
+    o.bothDirections = true;
     std::vector<Body> one, two;
     for (const int threads : {1, 2}) {
         tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));

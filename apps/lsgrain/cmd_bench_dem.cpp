@@ -50,7 +50,7 @@ struct Options {
     int n = 100, steps = 300, threads = 1, nodes = 2000;
     double margin = 1;
     std::string shared = "../shared", mode = "deepest";
-    bool yade = true;
+    bool yade = true, oneDirection = false;
 };
 
 /// YADE's RESULT line as JSON, or null when it failed.
@@ -97,6 +97,7 @@ void benchDem(const Options& o)
     so.dt = 0.2 * std::sqrt(shape->mass() / 4e6);
     so.initialOverlap = 0.2;
     so.nodeMargin = o.margin * D / 50;
+    so.bothDirections = !o.oneDirection;
     Simulation sim({shape}, std::make_shared<LinearContactLaw>(p), so);
     const Eigen::Quaterniond toGrid(shape->rotation());
     for (Body& b : bodies) {
@@ -136,10 +137,10 @@ void benchDem(const Options& o)
     std::printf("lsgrain: of the %d p-p contacts %d are seen from one body's nodes only (YADE tests one direction), %d overlap "
                 "less than 5e-4 D\n",
                 pp, oneSided, shallow);
-    std::printf("lsgrain (%s law, %d thread%s): %.3f ms/step, %.0f particle-steps/s, %.0f node samples/step, %.1f node-list builds/step, pairs checked %ld, "
+    std::printf("lsgrain (%s law, %s, %d thread%s): %.3f ms/step, %.0f particle-steps/s, %.0f node samples/step, %.1f node-list builds/step, pairs checked %ld, "
                 "contacts p-p %d / p-w %d, overlap/D mean %.2e max %.2e, engine state %.1f KB/body, RSS: shape %.1f MB, "
                 "bodies+contacts %.1f MB (%.1f KB/body), peak %.0f MB\n",
-                o.mode.c_str(), o.threads, o.threads > 1 ? "s" : "", 1e3 * tRun / o.steps, ours, samples / o.steps, builds / o.steps, sim.pairChecks(), pp, pw,
+                o.mode.c_str(), o.oneDirection ? "one direction" : "both directions", o.threads, o.threads > 1 ? "s" : "", 1e3 * tRun / o.steps, ours, samples / o.steps, builds / o.steps, sim.pairChecks(), pp, pw,
                 pp + pw ? ov / (pp + pw) / D : 0.0, ovMax / D, perBodyKb, rssShape - rss0, currentRssMb() - rssShape,
                 (currentRssMb() - rssShape) * 1024 / o.n, peakRssMb());
     const bool haveYade = o.yade && std::system("command -v yade >/dev/null 2>&1") == 0;
@@ -157,9 +158,9 @@ void benchDem(const Options& o)
                 "peak RSS %.0f MB\n",
                 o.threads, double(y.at("ms_per_step")), theirs, int(y.at("contacts_pp_final")), int(y.at("contacts_pw_final")),
                 double(y.at("meanOverlap_over_D")), double(y.at("maxOverlap_over_D")), double(y.at("peak_rss_MB")));
-    std::printf("RESULT bench dem N=%d threads=%d ours/YADE particle-steps/s = %.1fx (target >= 20x per core); %.1f KB per body "
+    std::printf("RESULT bench dem N=%d threads=%d %s ours/YADE particle-steps/s = %.1fx (target >= 20x per core); %.1f KB per body "
                 "(target <= 36 KB)\n",
-                o.n, o.threads, ours / theirs, perBodyKb);
+                o.n, o.threads, o.oneDirection ? "one-direction" : "both-directions", ours / theirs, perBodyKb);
     std::filesystem::remove_all(tmp);
 }
 
@@ -178,6 +179,7 @@ void addDemBench(CLI::App& bench)
     cmd->add_option("--nodes", o->nodes, "surface nodes per shape (YADE runs with 2000)")->check(CLI::Range(10, 1000000));
     cmd->add_option("--margin", o->margin, "node-list margin, voxels")->check(CLI::Range(0.05, 10.0));
     cmd->add_flag("!--no-yade", o->yade, "skip the YADE run");
+    cmd->add_flag("--one-direction", o->oneDirection, "test one body's nodes per pair (YADE's rule) instead of both ways");
     cmd->callback([o] { benchDem(*o); });
 }
 

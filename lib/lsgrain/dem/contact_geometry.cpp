@@ -161,6 +161,13 @@ ContactGeometry combinePair(const NodeSums& ab, const NodeSums& ba, const Eigen:
     return g;
 }
 
+ContactGeometry oneDirection(const NodeSums& s, bool firstNodes, const Eigen::Vector3d& c)
+{
+    ContactGeometry g = fromOneSide(s, c);
+    if (!firstNodes) g.S = -g.S, g.M = -g.M, g.countFirst = 0;
+    return g;
+}
+
 ContactGeometry fromOneSide(const NodeSums& s, const Eigen::Vector3d& c)
 {
     ContactGeometry g;

@@ -78,6 +78,9 @@ long nearNodesToPlane(const Shape& a, const Pose& pa, const Eigen::Vector3d& q, 
 /// The symmetric rule: the average of "a's nodes in b" and "b's nodes in a" as the push on a.
 /// Exact under swapping a and b (each field flips sign bit-exactly).
 ContactGeometry combinePair(const NodeSums& aInB, const NodeSums& bInA, const Eigen::Vector3d& c);
+/// One direction only, as the push on the first body: `s` holds the first body's nodes in the
+/// second (firstNodes) or the second's nodes in the first (then its fields change sign).
+ContactGeometry oneDirection(const NodeSums& s, bool firstNodes, const Eigen::Vector3d& c);
 /// A body against a wall: one direction only.
 ContactGeometry fromOneSide(const NodeSums& s, const Eigen::Vector3d& c);
 

@@ -134,10 +134,16 @@ void Simulation::evaluate(Contact& c, double dt) const
         const Shape& sb = shape(B.shape);
         const Pose& pb = poses_[std::size_t(c.b)];
         ShapeAccessor accA(sa.grid().tree()), accB(sb.grid().tree());
+        // One-direction rule: the smaller body's nodes; equal radii: the smaller centroid (x, y, z).
+        const bool firstMaster = sa.boundingRadius() != sb.boundingRadius() ? sa.boundingRadius() < sb.boundingRadius()
+                                                                             : std::lexicographical_compare(A.x.data(), A.x.data() + 3, B.x.data(), B.x.data() + 3);
         double moved = c.nearValid ? motion(c.a, c.xa0, c.qa0) + motion(c.b, c.xb0, c.qb0) : 1e300;
+        if (!o_.bothDirections && c.firstIsMaster != firstMaster) moved = 1e300;  // the other body's nodes now
         if (moved > 0.9 * margin_) {
-            c.samples += nearNodesInShape(sa, pa, sb, pb, accB, margin_, c.nearA);
-            c.samples += nearNodesInShape(sb, pb, sa, pa, accA, margin_, c.nearB);
+            c.firstIsMaster = firstMaster;
+            c.nearA.clear(), c.nearB.clear();
+            if (o_.bothDirections || firstMaster) c.samples += nearNodesInShape(sa, pa, sb, pb, accB, margin_, c.nearA);
+            if (o_.bothDirections || !firstMaster) c.samples += nearNodesInShape(sb, pb, sa, pa, accA, margin_, c.nearB);
             c.xa0 = A.x, c.qa0 = A.q, c.xb0 = B.x, c.qb0 = B.q, c.nearValid = true;
             ++c.rebuilds;
             moved = 0;
@@ -148,7 +154,7 @@ void Simulation::evaluate(Contact& c, double dt) const
         NodeSums ab, ba;
         c.samples += nodesInShape(sa, pa, sb, pb, accB, c.nearA, reach, weight, centre, ab);
         c.samples += nodesInShape(sb, pb, sa, pa, accA, c.nearB, reach, weight, centre, ba);
-        c.geometry = combinePair(ab, ba, centre);
+        c.geometry = o_.bothDirections ? combinePair(ab, ba, centre) : firstMaster ? oneDirection(ab, true, centre) : oneDirection(ba, false, centre);
         const Eigen::Vector3d& p = c.geometry.point;
         vRel = A.v + A.w.cross(p - A.x) - (B.v + B.w.cross(p - B.x));
         mEff = sa.mass() * sb.mass() / (sa.mass() + sb.mass());

@@ -30,6 +30,11 @@ struct SimulationOptions {
     double nodeMargin = 0;                           ///< per-contact node-list margin, m; 0 = 1 voxel of the finest shape
     double initialOverlap = 0.05;                    ///< allowed initial overlap / smaller bounding radius
     double maxOverlap = 0.25;                        ///< blow-up: overlap / smaller bounding radius
+    /// true: a pair is evaluated both ways and averaged (dem/contact_geometry.h). false: only the
+    /// nodes of one body against the other's level set (YADE's rule; half the node samples): the
+    /// body with the smaller bounding radius, ties broken by the lexicographically smaller
+    /// centroid, so the choice never depends on the body order.
+    bool bothDirections = true;
 };
 
 /// One touching contact, as the last step saw it (forces on body a, world frame).
@@ -99,6 +104,7 @@ private:
         Eigen::Vector3d xa0, xb0;                  // poses when the lists were built
         Eigen::Quaterniond qa0, qb0;
         bool nearValid = false;
+        bool firstIsMaster = true;                 // one-direction rule: whose nodes were listed
         ContactHistory history;
         ContactGeometry geometry;                  // last evaluation
         ContactForce force;

@@ -70,7 +70,7 @@ void Simulation::save(std::ostream& os) const
     o.pod(std::uint64_t(contacts_.size()));
     for (const Contact& c : contacts_) {
         o.pod(c.a), o.pod(c.b), o.vec(c.nearA), o.vec(c.nearB), o.pod(c.xa0), o.pod(c.xb0), o.pod(c.qa0), o.pod(c.qb0);
-        o.pod(std::uint8_t(c.nearValid)), o.pod(c.history);
+        o.pod(std::uint8_t(c.nearValid)), o.pod(std::uint8_t(c.firstIsMaster)), o.pod(c.history);
     }
     o.pod(kMagic);
     if (!os) throw Error("simulation state: write failed");
@@ -104,10 +104,10 @@ void Simulation::load(std::istream& is)
     if (n > (1ull << 32)) throw Error("simulation state: corrupt contact count");
     contacts_.assign(std::size_t(n), Contact{});
     for (Contact& c : contacts_) {
-        std::uint8_t nv = 0;
+        std::uint8_t nv = 0, fm = 1;
         i.pod(c.a), i.pod(c.b), i.vec(c.nearA), i.vec(c.nearB), i.pod(c.xa0), i.pod(c.xb0), i.pod(c.qa0), i.pod(c.qb0);
-        i.pod(nv), i.pod(c.history);
-        c.nearValid = nv != 0;
+        i.pod(nv), i.pod(fm), i.pod(c.history);
+        c.nearValid = nv != 0, c.firstIsMaster = fm != 0;
         if (c.a < 0 || c.a >= int(bodies_.size()) || c.b >= int(bodies_.size()) || -1 - c.b >= int(walls_.size()))
             throw Error("simulation state: corrupt contact list");
     }
