@@ -134,7 +134,8 @@ void benchDem(const Options& o)
         ov += c.overlap, ovMax = std::max(ovMax, c.overlap);
     }
     const double ours = o.n * o.steps / tRun, perBodyKb = double(sim.memoryBytes()) / o.n / 1024;
-    std::printf("lsgrain: of the %d p-p contacts %d are seen from one body's nodes only (YADE tests one direction), %d overlap "
+    if (!o.oneDirection)  // with one direction every contact is one-sided by construction
+        std::printf("lsgrain: of the %d p-p contacts %d are seen from one body's nodes only (YADE tests one direction), %d overlap "
                 "less than 5e-4 D\n",
                 pp, oneSided, shallow);
     std::printf("lsgrain (%s law, %s, %d thread%s): %.3f ms/step, %.0f particle-steps/s, %.0f node samples/step, %.1f node-list builds/step, pairs checked %ld, "

@@ -84,7 +84,8 @@ void Simulation::validateStart()
 double Simulation::motion(int i, const Eigen::Vector3d& x0, const Eigen::Quaterniond& q0) const
 {
     const Body& b = bodies_[std::size_t(i)];
-    const double angle = 2 * std::atan2((q0.conjugate() * b.q).vec().norm(), std::abs((q0.conjugate() * b.q).w()));
+    const Eigen::Quaterniond d = q0.conjugate() * b.q;
+    const double angle = 2 * std::atan2(d.vec().norm(), std::abs(d.w()));
     return (b.x - x0).norm() + angle * shape(b.shape).boundingRadius();
 }
 
