@@ -24,6 +24,7 @@ add_executable(lsgrain_tests
   test_dem_boundary.cpp
   test_triaxial.cpp
   test_triaxial_shapes.cpp
+  test_triaxial_errors.cpp
   test_micro.cpp
   dem_support.cpp
 )

@@ -14,6 +14,54 @@
 #include <nlohmann/json.hpp>
 
 namespace lsgrain::cli {
+namespace {
+
+void runTriaxial(const std::string& config, const std::string& out, bool resume)
+{
+    const TriaxialConfig c = readTriaxialConfig(config);  // every config error before anything is written
+    if (!resume && std::filesystem::exists(out + "/checkpoint.bin"))
+        throw Error(out + ": holds a run already (use --resume, or another folder)");
+    installInterruptHandler();
+    Progress progress("triaxial", 0);
+    TriaxialSetup setup;  // the set-up's checks all run before the run folder is made (triaxial_run.h)
+    setup.warn = printWarning;
+    setup.estimate = [&progress](const TriaxialEstimate& e) {  // a warning when long, else the progress line
+        if (e.shearSeconds > 600) printWarning("triaxial: " + describe(e) + " (docs/triaxial.md)");
+        else progress.show(describe(e));
+    };
+    setup.placing = [&progress](std::size_t placed, std::size_t total) {
+        if (interrupted()) throw Error("interrupted while placing the specimen: nothing written");
+        progress.show("placing the specimen: " + std::to_string(placed) + " of " + std::to_string(total) + " bodies");
+    };
+    TriaxialRun run(c, out, resume, setup);
+    const long steps0 = run.status().steps;
+    const auto t0 = std::chrono::steady_clock::now();
+    const char* stages[] = {"isotropic compression", "triaxial shear", "done"};
+    const bool done = run.run(
+        [&](const TriaxialStatus& s) {
+            char line[200];
+            std::snprintf(line, sizeof line, "%s, step %ld, eps1 %.4f, p %.4g Pa, %.0f steps/s%s", stages[s.stage], s.steps, s.axialStrain,
+                          s.meanStress, s.stepsPerSecond,
+                          s.remainingSeconds >= 0 ? (", " + std::to_string(long(s.remainingSeconds)) + " s left").c_str() : "");
+            progress.show(line);
+        },
+        [] { return interrupted(); });
+    if (!done) throw Error("interrupted at step " + std::to_string(run.status().steps) + ": checkpoint written, continue with --resume");
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double n = double(run.simulation().bodies().size()), steps = double(run.status().steps - steps0);
+    std::ifstream sf(out + "/summary.json");
+    const nlohmann::json sj = nlohmann::json::parse(sf);
+    const nlohmann::json cs = sj.value("critical_state", nlohmann::json::object());
+    std::printf("triaxial: e0 %.4f, phi_peak %.2f deg, phi_c %s deg, e_c %s (critical state: mean over eps1 >= 0.4)\n",
+                sj.value("e0", 0.0), sj.value("phi_peak_deg", 0.0),
+                cs.contains("phi_c_deg") ? std::to_string(double(cs["phi_c_deg"])).c_str() : "- (not reached)",
+                cs.contains("e_c") ? std::to_string(double(cs["e_c"])).c_str() : "-");
+    std::printf("triaxial: done at step %ld (%.0f steps this session in %.1f s: %.0f particle-steps/s with %zu particles); "
+                "%s/summary.json, %s/timeseries.csv\n",
+                run.status().steps, steps, wall, wall > 0 ? n * steps / wall : 0.0, run.simulation().bodies().size(), out.c_str(), out.c_str());
+}
+
+}  // namespace
 
 void addTriaxialCommand(CLI::App& app)
 {
@@ -25,37 +73,13 @@ void addTriaxialCommand(CLI::App& app)
     cmd->add_option("--out,-o", *out, "run folder (timeseries.csv, summary.json, vtk/, checkpoint.bin)")->required();
     cmd->add_flag("--resume", *resume, "continue from the run folder's checkpoint");
     cmd->callback([config, out, resume] {
-        const TriaxialConfig c = readTriaxialConfig(*config);  // every config error before anything is written
-        if (!*resume && std::filesystem::exists(*out + "/checkpoint.bin"))
-            throw Error(*out + ": holds a run already (use --resume, or another folder)");
-        installInterruptHandler();
-        TriaxialRun run(c, *out, *resume, printWarning);
-        Progress progress("triaxial", 0);
-        const long steps0 = run.status().steps;
-        const auto t0 = std::chrono::steady_clock::now();
-        const char* stages[] = {"isotropic compression", "triaxial shear", "done"};
-        const bool done = run.run(
-            [&](const TriaxialStatus& s) {
-                char line[200];
-                std::snprintf(line, sizeof line, "%s, step %ld, eps1 %.4f, p %.4g Pa, %.0f steps/s%s", stages[s.stage], s.steps, s.axialStrain,
-                              s.meanStress, s.stepsPerSecond,
-                              s.remainingSeconds >= 0 ? (", " + std::to_string(long(s.remainingSeconds)) + " s left").c_str() : "");
-                progress.show(line);
-            },
-            [] { return interrupted(); });
-        if (!done) throw Error("interrupted at step " + std::to_string(run.status().steps) + ": checkpoint written, continue with --resume");
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const double n = double(run.simulation().bodies().size()), steps = double(run.status().steps - steps0);
-        std::ifstream sf(*out + "/summary.json");
-        const nlohmann::json sj = nlohmann::json::parse(sf);
-        const nlohmann::json cs = sj.value("critical_state", nlohmann::json::object());
-        std::printf("triaxial: e0 %.4f, phi_peak %.2f deg, phi_c %s deg, e_c %s (critical state: mean over eps1 >= 0.4)\n",
-                    sj.value("e0", 0.0), sj.value("phi_peak_deg", 0.0),
-                    cs.contains("phi_c_deg") ? std::to_string(double(cs["phi_c_deg"])).c_str() : "- (not reached)",
-                    cs.contains("e_c") ? std::to_string(double(cs["e_c"])).c_str() : "-");
-        std::printf("triaxial: done at step %ld (%.0f steps this session in %.1f s: %.0f particle-steps/s with %zu particles); "
-                    "%s/summary.json, %s/timeseries.csv\n",
-                    run.status().steps, steps, wall, wall > 0 ? n * steps / wall : 0.0, run.simulation().bodies().size(), out->c_str(), out->c_str());
+        try {
+            runTriaxial(*config, *out, *resume);
+        } catch (const std::filesystem::filesystem_error& e) {  // one line naming the path, exit 1 (issue 19)
+            throw Error((e.path1().empty() ? *out : e.path1().string()) + ": " + e.code().message());
+        } catch (const std::bad_alloc&) {
+            throw Error(*out + ": out of memory (fewer bodies, nodes or a coarser resolution)");
+        }
     });
 }
 

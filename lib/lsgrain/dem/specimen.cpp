@@ -61,6 +61,7 @@ std::vector<Body> randomSpecimen(const std::vector<std::shared_ptr<const Shape>>
         if (!placed)
             throw Error("specimen: no free place for particle " + std::to_string(out.size() + 1) + " of " + std::to_string(shapeOfBody.size()) +
                         " in a " + num(o.box) + " m box (solid fraction " + num(solid / (o.box * o.box * o.box)) + " reached): enlarge the box");
+        if (o.progress && (out.size() % 1000 == 0 || out.size() == shapeOfBody.size())) o.progress(out.size(), shapeOfBody.size());
     }
     return out;
 }

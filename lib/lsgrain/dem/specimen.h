@@ -6,6 +6,7 @@
 #include "lsgrain/dem/rigid_body.h"
 #include "lsgrain/dem/shape.h"
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -15,6 +16,9 @@ struct SpecimenOptions {
     double box = 0;          ///< cube side, m
     unsigned seed = 1;
     long triesPerBody = 20000;
+    /// Called with (placed, total) every 1000 bodies and after the last (the library prints
+    /// nothing; the CLI shows a progress line). It may throw to stop (e.g. on Ctrl-C).
+    std::function<void(std::size_t, std::size_t)> progress;
 };
 
 /// One body per entry of `shapeOfBody` (shape indices), placed in that order. Throws

@@ -4,6 +4,7 @@
 #include "lsgrain/io/vdb_file.h"
 #include "lsgrain/mesh/load_mesh.h"
 #include "lsgrain/particle.h"
+#include "lsgrain/particle_options.h"
 
 #include <algorithm>
 #include <cmath>
@@ -16,7 +17,7 @@ std::vector<std::shared_ptr<const Shape>> loadShapeLibrary(const std::vector<std
 {
     if (files.empty()) throw Error("shape library: no files");
     std::vector<std::shared_ptr<const Shape>> out;
-    for (const auto& f : files) {
+    for (const auto& f : files) try {
         openvdb::FloatGrid::Ptr g;
         if (std::filesystem::path(f).extension() == ".vdb") {
             for (const auto& c : readLevelSets(f))
@@ -33,6 +34,11 @@ std::vector<std::shared_ptr<const Shape>> loadShapeLibrary(const std::vector<std
             // (the grid carries no density: the shape's mass uses o.density below)
             g = makeParticle(loadMesh(f, mo), po);
         }
+        // OpenVDB refuses a map this fine ("ArithmeticError: Non-zero scale values required", issue 19).
+        const double dx = g->voxelSize()[0] * o.scale;
+        if (!(dx >= kMinVoxelSize && dx <= kMaxVoxelSize))
+            throw Error(f + ": shapes.scale = " + num(o.scale) + " gives voxels of " + num(dx) + " m, outside the " + num(kMinVoxelSize) + " to " +
+                        num(kMaxVoxelSize) + " m a level set may have");
         if (o.scale != 1) {
             g = g->deepCopy();
             const float s = float(o.scale);
@@ -45,6 +51,8 @@ std::vector<std::shared_ptr<const Shape>> loadShapeLibrary(const std::vector<std
         } catch (const Error& e) {
             throw Error(f + ": " + e.what());
         }
+    } catch (const openvdb::Exception& e) {  // a level set OpenVDB cannot transform or read: name the file
+        throw Error(f + ": " + e.what());
     }
     return out;
 }

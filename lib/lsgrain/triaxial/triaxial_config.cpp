@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <toml++/toml.h>
 
@@ -59,20 +60,23 @@ struct Reader {
     }
 };
 
-}  // namespace
-
-TriaxialConfig readTriaxialConfig(const std::string& path)
+TriaxialConfig readConfig(const std::string& path)
 {
+    std::error_code ec;
+    // toml++ reads a folder as an empty table ("shapes.files ... required"): name it (issue 19).
+    if (std::filesystem::is_directory(path, ec)) throw Error(path + ": is a directory, not a TOML config");
     toml::table root;
     try {
         root = toml::parse_file(path);
     } catch (const toml::parse_error& e) {
         if (!std::filesystem::exists(path)) throw Error(path + ": cannot read");
+        if (!std::ifstream(path)) throw Error(path + ": cannot read (permission?)");
         throw Error(path + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
     }
     const Reader r{path};
-    r.onlyKeys(root, "", {"shapes", "contact", "specimen", "isotropic", "shear", "servo", "integration", "output"});
     TriaxialConfig c;
+    c.path = path;
+    r.onlyKeys(root, "", {"shapes", "contact", "specimen", "isotropic", "shear", "servo", "integration", "output"});
     const auto dir = std::filesystem::path(path).parent_path();
     {
         const auto& t = r.table(root, "shapes");
@@ -101,8 +105,12 @@ TriaxialConfig readTriaxialConfig(const std::string& path)
             }
         }
         if (c.files.empty()) r.fail("shapes.files", "the shape library is empty");
-        c.copies = int(r.integer(t, "shapes.", "copies", 1, 1, 1000000));
-        c.count = int(r.integer(t, "shapes.", "count", 0, 0, 10000000));
+        c.copies = int(r.integer(t, "shapes.", "copies", 1, 1, kMaxTriaxialBodies));
+        // A positive whole number, at most kMaxTriaxialBodies (issue 19: 1e7 ran silently for minutes).
+        c.count = int(r.integer(t, "shapes.", "count", 0, 1, kMaxTriaxialBodies));
+        if (c.count == 0 && double(c.copies) * double(c.files.size()) > kMaxTriaxialBodies)
+            r.fail("shapes.copies", std::to_string(c.files.size()) + " shapes x " + std::to_string(c.copies) + " copies is above the maximum of " +
+                                        std::to_string(kMaxTriaxialBodies) + " bodies");
         c.scale = r.num(t, "shapes.", "scale", 1, 0, 1e6, true);
         c.density = r.num(t, "shapes.", "density", 2700, 0, 1e5, true);
         c.nodes = int(r.integer(t, "shapes.", "nodes", 2000, 10, 1000000));
@@ -166,6 +174,17 @@ TriaxialConfig readTriaxialConfig(const std::string& path)
         c.contactsEvery = r.integer(t, "output.", "contacts_every", 0, 0, 1000000000L);
     }
     return c;
+}
+
+}  // namespace
+
+TriaxialConfig readTriaxialConfig(const std::string& path)
+{
+    try {
+        return readConfig(path);
+    } catch (const std::filesystem::filesystem_error& e) {  // e.g. an unreadable folder in shapes.files (issue 19)
+        throw Error(path + ": " + (e.path1().empty() ? std::string() : e.path1().string() + ": ") + e.code().message());
+    }
 }
 
 }  // namespace lsgrain

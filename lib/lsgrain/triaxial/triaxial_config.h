@@ -9,13 +9,18 @@
 
 namespace lsgrain {
 
+/// The most bodies a config may ask for (`count`, or shapes x `copies`), 66x the paper's 15,000;
+/// the memory a run needs is estimated and checked separately (docs/triaxial.md "Checks").
+constexpr int kMaxTriaxialBodies = 1000000;
+
 struct TriaxialConfig {
+    std::string path;                ///< the file it was read from ("" when built in code); names it in resume errors
     // [shapes]
     std::vector<std::string> files;  ///< meshes (STL/OBJ/PLY/OFF) or .vdb level sets, or folders of them (relative to the
                                      ///< config; a folder gives only its .vdb files when `grid` is set)
     std::string grid;                ///< grid name to take from .vdb files ("" = the first level set)
     int copies = 1;                  ///< bodies per shape (or `count` in total, cycling through the shapes)
-    int count = 0;
+    int count = 0;                   ///< 0 = shapes x copies; else 1..kMaxTriaxialBodies
     double scale = 1;                ///< size factor applied to every shape
     double density = 2700;           ///< kg/m^3
     int nodes = 2000;                ///< surface nodes per shape
@@ -50,7 +55,7 @@ struct TriaxialConfig {
     long contactsEvery = 0;          ///< steps between contact snapshots (0 = with each VTK snapshot)
 };
 
-/// Throws lsgrain::Error "FILE: key: problem" for a missing file, bad TOML, an unknown key or a bad value.
+/// Throws lsgrain::Error "FILE: key: problem" for a missing file, a folder, bad TOML, an unknown key or a bad value.
 TriaxialConfig readTriaxialConfig(const std::string& path);
 
 }  // namespace lsgrain

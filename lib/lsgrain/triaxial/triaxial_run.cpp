@@ -8,6 +8,7 @@
 #include "lsgrain/error.h"
 #include "lsgrain/io/atomic_file.h"
 #include "lsgrain/micro/micro_measures.h"
+#include "lsgrain/triaxial/checkpoint_guard.h"
 #include "lsgrain/triaxial/shape_library.h"
 
 #include <Eigen/Eigenvalues>
@@ -22,8 +23,6 @@
 namespace lsgrain {
 namespace {
 
-constexpr std::uint64_t kRunMagic = 0x6c73677472693032ull;  // "lsgtri02"
-
 /// Run state beside the simulation's (plain data, saved in the checkpoint).
 struct RunState {
     int stage = 0;
@@ -31,6 +30,11 @@ struct RunState {
     long critN = 0, critNCore = 0, shearStart = 0;
     double endCompression[9] = {};  // walls xx yy zz, Love-Weber (Eq. 7) xx yy zz, with walls xx yy zz (Pa)
 };
+
+std::string fsMessage(const std::filesystem::filesystem_error& e, const std::string& dir)
+{
+    return (e.path1().empty() ? dir : e.path1().string()) + ": " + e.code().message();
+}
 
 const char* kHeader =
     "time_s,step,stage,eps1,eps_v,void_ratio,p_Pa,q_Pa,q_over_p,phi_mob_deg,coordination,sxx_wall_Pa,syy_wall_Pa,szz_wall_Pa,"
@@ -49,6 +53,8 @@ struct TriaxialRun::Impl {
     TriaxialStatus status;
     double solidVolume = 0, d50 = 0, density = 0;
     WarningSink warn;
+    TriaxialSetup setup;
+    std::string stage;  // what the set-up is doing, for an out-of-memory message
 
     const Shape& shape(int i) const { return *shapes[std::size_t(i)]; }
     Eigen::Vector3d box() const
@@ -167,35 +173,27 @@ struct TriaxialRun::Impl {
             if (st.critNCore == st.critN) j["critical_state"]["e_c_core"] = st.critECore / double(st.critN);
         }
         AtomicFile out(dir + "/summary.json");
-        std::ofstream(out.tempPath()) << j.dump(2) << "\n";
+        writeText(out.tempPath(), j.dump(2) + "\n");
         out.commit();
     }
 
     void checkpoint() const
     {
-        AtomicFile out(dir + "/checkpoint.bin");
-        {
-            std::ofstream f(out.tempPath(), std::ios::binary);
-            f.write(reinterpret_cast<const char*>(&kRunMagic), sizeof kRunMagic);
+        writeTriaxialCheckpoint(dir + "/checkpoint.bin", c, [this](std::ostream& f) {
             f.write(reinterpret_cast<const char*>(&st), sizeof st);
             const auto& t = vtk->times();
             const std::uint64_t n = t.size();
             f.write(reinterpret_cast<const char*>(&n), sizeof n);
             f.write(reinterpret_cast<const char*>(t.data()), std::streamsize(n * sizeof(double)));
             sim->save(f);
-            if (!f) throw Error(dir + "/checkpoint.bin: cannot write");
-        }
-        out.commit();
+        });
     }
 
-    void restore()
+    /// The run state from a checked checkpoint stream (checkpoint_guard.h); returns the snapshot times.
+    std::vector<double> restore(std::istream& f)
     {
         const std::string path = dir + "/checkpoint.bin";
-        std::ifstream f(path, std::ios::binary);
-        if (!f) throw Error(path + ": no checkpoint to resume from");
-        std::uint64_t magic = 0, n = 0;
-        f.read(reinterpret_cast<char*>(&magic), sizeof magic);
-        if (magic != kRunMagic) throw Error(path + ": not a triaxial checkpoint of this version");
+        std::uint64_t n = 0;
         f.read(reinterpret_cast<char*>(&st), sizeof st);
         f.read(reinterpret_cast<char*>(&n), sizeof n);
         if (!f || n > (1u << 30)) throw Error(path + ": truncated");
@@ -206,32 +204,19 @@ struct TriaxialRun::Impl {
         } catch (const Error& e) {
             throw Error(path + ": " + e.what());
         }
-        vtk->restore(times);
-        // Drop rows and contact snapshots a killed run wrote after its last checkpoint.
-        for (const char* name : {"/timeseries.csv", "/micro.csv"}) {
-            std::ifstream in(dir + name);
-            std::stringstream kept;
-            std::string line;
-            if (std::getline(in, line)) kept << line << "\n";
-            else if (std::string(name) == "/micro.csv") kept << microCsvHeader();  // a run from before micro.csv existed
-            while (std::getline(in, line)) {
-                const auto a = line.find(','), b = line.find(',', a + 1);
-                if (a != std::string::npos && b != std::string::npos && std::stol(line.substr(a + 1, b - a - 1)) <= sim->steps()) kept << line << "\n";
-            }
-            AtomicFile out(dir + name);
-            std::ofstream(out.tempPath()) << kept.str();
-            out.commit();
-        }
-        if (std::filesystem::is_directory(dir + "/contacts"))
-            for (const auto& e : std::filesystem::directory_iterator(dir + "/contacts")) {
-                const std::string stem = e.path().stem().string();
-                if (stem.rfind("contacts_", 0) == 0 && stem.size() > 9 && std::stol(stem.substr(9)) > sim->steps()) std::filesystem::remove(e.path());
-            }
+        return times;
     }
 
     void build(bool resume)
     {
-        if (resume && !std::filesystem::exists(dir + "/checkpoint.bin")) throw Error(dir + "/checkpoint.bin: no checkpoint to resume from");
+        // Every check that can fail comes before the first file (issue 19): folder, checkpoint,
+        // shapes, memory, the time step's stability and initial overlaps (computeForces).
+        checkRunFolder(dir);
+        const std::string cpPath = dir + "/checkpoint.bin";
+        if (resume && !std::filesystem::exists(cpPath)) throw Error(cpPath + ": no checkpoint to resume from");
+        std::unique_ptr<std::istream> cp;
+        if (resume) cp = openTriaxialCheckpoint(cpPath, c);  // checksum and config, before use
+        stage = "loading the shape library (" + std::to_string(c.files.size()) + " files)";
         ShapeLibraryOptions so;
         so.grid = c.grid, so.scale = c.scale, so.density = c.density * c.densityScaling, so.nodes = c.nodes, so.resolution = c.resolution;
         so.units = parseLengthUnit(c.units);
@@ -239,6 +224,7 @@ struct TriaxialRun::Impl {
         shapes = loadShapeLibrary(c.files, so);
         std::vector<int> which;
         const int n = c.count > 0 ? c.count : c.copies * int(shapes.size());
+        stage = "listing " + std::to_string(n) + " bodies";
         for (int i = 0; i < n; ++i) which.push_back(i % int(shapes.size()));
         for (int s : which) solidVolume += shapes[std::size_t(s)]->volume();
         d50 = medianDiameter(shapes, which);
@@ -249,34 +235,53 @@ struct TriaxialRun::Impl {
         servo.target = c.confining, servo.alpha = c.servoAlpha, servo.maxSpeed = c.servoMaxSpeed;
         servo.validate();
         const double L = std::cbrt(solidVolume / c.solidFraction);
-        std::vector<Body> bodies;
-        if (!resume) {
-            SpecimenOptions sp;
-            sp.box = L, sp.seed = c.seed;
-            bodies = randomSpecimen(shapes, which, sp);
-        }
-        std::filesystem::create_directories(dir + "/contacts");
-        vtk = std::make_unique<VtkSnapshots>(dir + "/vtk", shapes);
+        std::vector<double> times;
         if (resume) {  // bodies and walls come from the checkpoint
-            restore();
-            return;
+            stage = "reading " + cpPath;
+            times = restore(*cp);
+            cp.reset();
+        } else {
+            const TriaxialEstimate est = estimateTriaxialRun(c, shapes, which, setup.availableMemoryBytes > 0 ? setup.availableMemoryBytes : availableMemoryBytes());
+            if (setup.estimate) setup.estimate(est);
+            checkMemory(est, c);
+            stage = "placing " + std::to_string(n) + " bodies";
+            SpecimenOptions sp;
+            sp.box = L, sp.seed = c.seed, sp.progress = setup.placing;
+            for (const Body& b : randomSpecimen(shapes, which, sp)) sim->addBody(b);
+            for (int a = 0; a < 3; ++a)
+                for (const double s : {-1.0, 1.0}) {
+                    Wall w;
+                    w.normal = -s * Eigen::Vector3d::Unit(a);
+                    w.point = s * 0.5 * L * Eigen::Vector3d::Unit(a);
+                    sim->addWall(w);
+                }
+            sim->setFriction(0);
+            setAreas();
+            stage = "computing the first forces of " + std::to_string(n) + " bodies";
+            sim->computeForces();
         }
-        for (const Body& b : bodies) sim->addBody(b);
-        for (int a = 0; a < 3; ++a)
-            for (const double s : {-1.0, 1.0}) {
-                Wall w;
-                w.normal = -s * Eigen::Vector3d::Unit(a);
-                w.point = s * 0.5 * L * Eigen::Vector3d::Unit(a);
-                sim->addWall(w);
+        stage = "writing the run folder";
+        const bool created = !std::filesystem::exists(dir);
+        try {
+            std::error_code ec;
+            std::filesystem::create_directories(dir + "/contacts", ec);
+            if (ec) throw Error(dir + "/contacts: cannot create: " + ec.message());
+            vtk = std::make_unique<VtkSnapshots>(dir + "/vtk", shapes);
+            if (resume) {
+                vtk->restore(std::move(times));
+                trimRunAfterCheckpoint(dir, sim->steps());
+                return;
             }
-        sim->setFriction(0);
-        setAreas();
-        std::ofstream(dir + "/timeseries.csv") << kHeader;
-        std::ofstream(dir + "/micro.csv") << microCsvHeader();
-        sim->computeForces();
-        snapshot();
-        writeRow();
-        writeSummary();
+            writeText(dir + "/timeseries.csv", kHeader);
+            writeText(dir + "/micro.csv", microCsvHeader());
+            snapshot();
+            writeRow();
+            writeSummary();
+        } catch (...) {  // a half-made run folder would be taken for a run: remove what we made
+            std::error_code ec;
+            if (created) std::filesystem::remove_all(dir, ec);
+            throw;
+        }
     }
 
     bool compressed() const
@@ -309,10 +314,21 @@ struct TriaxialRun::Impl {
     }
 };
 
-TriaxialRun::TriaxialRun(const TriaxialConfig& config, std::string dir, bool resume, const WarningSink& warn) : m_(new Impl)
+TriaxialRun::TriaxialRun(const TriaxialConfig& config, std::string dir, bool resume, const WarningSink& warn)
+    : TriaxialRun(config, std::move(dir), resume, TriaxialSetup{warn, {}, {}, 0})
 {
-    m_->c = config, m_->dir = std::move(dir), m_->warn = warn;
-    m_->build(resume);
+}
+
+TriaxialRun::TriaxialRun(const TriaxialConfig& config, std::string dir, bool resume, const TriaxialSetup& setup) : m_(new Impl)
+{
+    m_->c = config, m_->dir = std::move(dir), m_->warn = setup.warn, m_->setup = setup;
+    try {
+        m_->build(resume);
+    } catch (const std::filesystem::filesystem_error& e) {  // an Error naming the path, not "internal error" (issue 19)
+        throw Error(fsMessage(e, m_->dir));
+    } catch (const std::bad_alloc&) {
+        throw Error(m_->dir + ": out of memory while " + m_->stage + " (fewer bodies, nodes or a coarser resolution)");
+    }
     m_->status.stage = m_->st.stage, m_->status.steps = m_->sim->steps();
 }
 
@@ -322,6 +338,17 @@ const Simulation& TriaxialRun::simulation() const { return *m_->sim; }
 const TriaxialStatus& TriaxialRun::status() const { return m_->status; }
 
 bool TriaxialRun::run(const std::function<void(const TriaxialStatus&)>& progress, const std::function<bool()>& stop)
+{
+    try {
+        return runSteps(progress, stop);
+    } catch (const std::filesystem::filesystem_error& e) {
+        throw Error(fsMessage(e, m_->dir));
+    } catch (const std::bad_alloc&) {
+        throw Error(m_->dir + ": out of memory at step " + std::to_string(m_->sim->steps()));
+    }
+}
+
+bool TriaxialRun::runSteps(const std::function<void(const TriaxialStatus&)>& progress, const std::function<bool()>& stop)
 {
     Impl& m = *m_;
     const auto t0 = std::chrono::steady_clock::now();

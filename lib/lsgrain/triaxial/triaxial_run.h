@@ -6,11 +6,13 @@
 //   timeseries.csv  a row every `output.every` steps, appended and flushed (a kill loses nothing);
 //   summary.json    e0, stresses at the end of compression, peak and critical-state values;
 //   vtk/*.vtp,pvd   snapshots (dem/vtk_snapshots.h);
-//   checkpoint.bin  written atomically every `output.checkpoint_every` steps and on a stop;
+//   checkpoint.bin  written atomically every `output.checkpoint_every` steps and on a stop, with a
+//                   checksum and the config it ran (checkpoint_guard.h);
 // and resumes from the checkpoint bit-identically. Units: SI.
 #pragma once
 #include "lsgrain/dem/simulation.h"
 #include "lsgrain/error.h"
+#include "lsgrain/triaxial/run_estimate.h"
 #include "lsgrain/triaxial/triaxial_config.h"
 
 #include <functional>
@@ -28,11 +30,23 @@ struct TriaxialStatus {
     double remainingSeconds = -1;  ///< wall-clock estimate, -1 when unknown
 };
 
+/// What the set-up reports (the library prints nothing): warnings, the estimate, placement progress.
+struct TriaxialSetup {
+    WarningSink warn;
+    std::function<void(const TriaxialEstimate&)> estimate;         ///< once, before the specimen is placed (not on resume)
+    std::function<void(std::size_t placed, std::size_t total)> placing;  ///< every 1000 bodies; may throw to stop
+    double availableMemoryBytes = 0;                              ///< 0: MemAvailable (run_estimate.h)
+};
+
 class TriaxialRun {
 public:
-    /// Builds the specimen (or, with resume, restores the checkpoint in `dir`). Throws
-    /// lsgrain::Error for bad shapes or a missing/foreign checkpoint; writes nothing before that.
+    /// Builds the specimen (or, with resume, restores the checkpoint in `dir`). Every check that can
+    /// fail runs before the run folder or any file is created (issue 19): the config's shapes, the
+    /// run folder (not a file, writable), the memory estimate, the time step's stability and initial
+    /// overlaps; on resume the checkpoint's checksum and config (checkpoint_guard.h). Throws
+    /// lsgrain::Error naming the file or folder; filesystem errors and std::bad_alloc come as one too.
     TriaxialRun(const TriaxialConfig& config, std::string dir, bool resume, const WarningSink& warn = {});
+    TriaxialRun(const TriaxialConfig& config, std::string dir, bool resume, const TriaxialSetup& setup);
     ~TriaxialRun();
 
     /// Runs until done, or until stop() returns true (then writes a checkpoint and returns false).
@@ -43,6 +57,7 @@ public:
     const TriaxialStatus& status() const;
 
 private:
+    bool runSteps(const std::function<void(const TriaxialStatus&)>& progress, const std::function<bool()>& stop);
     struct Impl;
     std::unique_ptr<Impl> m_;
 };
