@@ -8,6 +8,7 @@ add_library(lsgrain
   lsgrain/mesh/load_mesh.cpp
   lsgrain/mesh/save_mesh.cpp
   lsgrain/io/atomic_file.cpp
+  lsgrain/io/staging_folder.cpp
   lsgrain/io/shape_table.cpp
   lsgrain/io/vdb_file.cpp
   lsgrain/levelset/from_mesh.cpp
@@ -15,6 +16,7 @@ add_library(lsgrain
   lsgrain/levelset/mass_properties.cpp
   lsgrain/levelset/grid_mass.cpp
   lsgrain/levelset/diagnostics.cpp
+  lsgrain/levelset/check_level_set.cpp
   lsgrain/shape/surface_measures.cpp
   lsgrain/shape/shape_indices.cpp
   lsgrain/shape/measure.cpp

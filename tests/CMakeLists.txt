@@ -26,6 +26,7 @@ add_executable(lsgrain_tests
   test_triaxial_shapes.cpp
   test_triaxial_errors.cpp
   test_micro.cpp
+  test_reliability.cpp
   dem_support.cpp
 )
 target_link_libraries(lsgrain_tests PRIVATE lsgrain::lsgrain Catch2::Catch2)

@@ -53,7 +53,8 @@ Sdf roundedBox(const openvdb::Vec3d& h, double r)
 
 double sampleAt(const openvdb::FloatGrid& g, const openvdb::Vec3d& p)
 {
-    openvdb::tools::GridSampler<openvdb::FloatGrid::ConstAccessor, openvdb::tools::BoxSampler> s(g.getConstAccessor(), g.transform());
+    const openvdb::FloatGrid::ConstAccessor acc = g.getConstAccessor();  // outlives the sampler
+    openvdb::tools::GridSampler<openvdb::FloatGrid::ConstAccessor, openvdb::tools::BoxSampler> s(acc, g.transform());
     return s.wsSample(p);
 }
 

@@ -120,10 +120,11 @@ TEST_CASE("VTK snapshots: bodies in world space, contacts as lines with forces, 
     CHECK(text.find("file=\"contacts_000000.vtp\"") != std::string::npos);
     CHECK(text.find("file=\"contacts_000001.vtp\"") != std::string::npos);
 
-    // VTK's own reader, where installed.
-    if (std::system("/usr/bin/python3 -c 'import vtk' >/dev/null 2>&1") == 0) {
+    // VTK's own reader, where installed: vtkmodules is in both python3-vtk9 and python3-paraview
+    // (which conflict; setup.sh installs the first only where the second is absent).
+    if (std::system("/usr/bin/python3 -c 'import vtkmodules.vtkIOXML' >/dev/null 2>&1") == 0) {
         auto vtkReads = [&](const std::string& file, long points, long cells, bool lines) {
-            const std::string py = "/usr/bin/python3 -c \"import vtk,sys\nr=vtk.vtkXMLPolyDataReader()\nr.SetFileName('" +
+            const std::string py = "/usr/bin/python3 -c \"import sys\nfrom vtkmodules.vtkIOXML import vtkXMLPolyDataReader\nr=vtkXMLPolyDataReader()\nr.SetFileName('" +
                                    (dir / file).string() + "')\nr.Update()\no=r.GetOutput()\nsys.exit(0 if o.GetNumberOfPoints()==" +
                                    std::to_string(points) + " and o.GetNumberOf" + (lines ? "Lines" : "Polys") + "()==" +
                                    std::to_string(cells) + " else 1)\"";
@@ -133,7 +134,7 @@ TEST_CASE("VTK snapshots: bodies in world space, contacts as lines with forces, 
         CHECK(vtkReads("bodies_000001.vtp", bodies.points, bodies.polys, false));
         std::printf("VTK snapshots: python3-vtk read %ld points, %ld triangles\n", bodies.points, bodies.polys);
     } else {
-        std::printf("VTK snapshots: python3-vtk not installed, VTK's reader not tried (our parser only)\n");
+        std::printf("VTK snapshots: neither python3-vtk9 nor python3-paraview installed, VTK's reader not tried (our parser only)\n");
     }
     std::filesystem::remove_all(dir);
 }

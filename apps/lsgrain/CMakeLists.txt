@@ -2,6 +2,7 @@ find_package(CLI11 REQUIRED)
 add_executable(lsgrain_cli
   main.cpp
   terminal.cpp
+  arg_checks.cpp
   cmd_shape.cpp
   cmd_mesh2vdb.cpp
   cmd_vdb2mesh.cpp

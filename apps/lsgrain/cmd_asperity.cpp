@@ -1,10 +1,13 @@
 // lsgrain asperity MESH -o OUT.ply: APSS curvature per vertex (asperity/apss_curvature.h) and the
 // asperity radius r_a = 1/curvature, written as PLY vertex properties `curvature` and `r_a`.
 #include "commands.h"
+#include "arg_checks.h"
 #include "options.h"
+#include "terminal.h"
 
 #include "lsgrain/asperity/apss_curvature.h"
 #include "lsgrain/io/ply_scalars.h"
+#include "lsgrain/io/staging_folder.h"
 
 #include <cmath>
 #include <cstdio>
@@ -32,10 +35,18 @@ void addAsperityCommand(CLI::App& app)
     args->particle.add(*cmd);
     cmd->callback([args] {
         validate(args->apss);
+        args->particle.validate();
         const CurvatureKind kind = curvatureKind(args->kind);
-        const LoadedMesh lm = loadMesh(args->input, args->particle.load(),
-                                       [](const std::string& w) { std::fprintf(stderr, "lsgrain: warning: %s\n", w.c_str()); });
-        const ApssCurvatures c = apssCurvatures(lm.mesh, args->apss);
+        refuseOverwrite(args->out, {args->input});
+        requireExtension(args->out, {".ply"}, "asperity writes PLY with per-vertex curvature and r_a");
+        checkOutputFile(args->out);
+        const LoadedMesh lm = loadMesh(args->input, args->particle.load(), printWarning);
+        ApssCurvatures c;
+        try {
+            c = apssCurvatures(lm.mesh, args->apss);
+        } catch (const Error& e) {
+            throw Error(args->input + ": " + e.what());
+        }
         std::vector<double> value(lm.mesh.vertices.size()), radius(value.size());
         std::size_t undefined = 0;
         for (std::size_t v = 0; v < value.size(); ++v) {

@@ -1,8 +1,10 @@
 // lsgrain mesh2vdb IN -o OUT.vdb: narrow-band level set of a mesh, with lsgrain metadata.
 #include "commands.h"
+#include "arg_checks.h"
 #include "options.h"
 #include "terminal.h"
 
+#include "lsgrain/io/staging_folder.h"
 #include "lsgrain/io/vdb_file.h"
 #include "lsgrain/particle.h"
 
@@ -23,7 +25,10 @@ void addMesh2VdbCommand(CLI::App& app)
     cmd->add_option("--name", args->name, "grid name (default: the input's file stem)");
     args->particle.add(*cmd);
     cmd->callback([args] {
-        validate(args->particle.particle);
+        args->particle.validate();
+        refuseOverwrite(args->output, {args->input});
+        requireExtension(args->output, {".vdb"}, "mesh2vdb writes an OpenVDB file");
+        checkOutputFile(args->output);
         const LoadedMesh mesh = loadMesh(args->input, args->particle.load(), printWarning);
         auto grid = makeParticle(mesh, args->particle.particle, args->name);
         throwIfInterrupted();

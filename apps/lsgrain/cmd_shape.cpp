@@ -1,9 +1,11 @@
 // lsgrain shape IN... [--csv FILE] [--json FILE]: mass properties and shape indices per particle.
 #include "commands.h"
+#include "arg_checks.h"
 #include "options.h"
 #include "terminal.h"
 
 #include "lsgrain/io/shape_table.h"
+#include "lsgrain/io/staging_folder.h"
 #include "lsgrain/shape/measure.h"
 
 #include <filesystem>
@@ -29,9 +31,17 @@ void addShapeCommand(CLI::App& app)
     args->particle.add(*cmd);
     cmd->callback([args] {
         const ParticleOptions opts = args->particle.particle;
-        validate(opts);
+        args->particle.validate();
         const MeshLoadOptions load = args->particle.load();
         const auto& in = args->inputs;
+        // Outputs are checked before any work, so a bad --json does not leave a --csv behind.
+        for (const std::string* out : {&args->csv, &args->json})
+            if (!out->empty()) {
+                refuseOverwrite(*out, in);
+                checkOutputFile(*out);
+            }
+        if (!args->csv.empty() && !args->json.empty() && args->csv == args->json)
+            throw Error(args->csv + ": given as both --csv and --json");
         std::vector<ShapeRecord> rows(in.size());
         std::vector<std::string> errors(in.size());
         Progress progress("shape", in.size());
@@ -41,6 +51,8 @@ void addShapeCommand(CLI::App& app)
                 rows[i] = measureMeshFile(in[i], load, opts, printWarning);
             } catch (const Error& e) {
                 errors[i] = e.what();
+            } catch (const std::bad_alloc&) {
+                errors[i] = in[i] + ": out of memory while measuring (lower --resolution)";
             }
             progress.step(std::filesystem::path(in[i]).filename().string());
         });

@@ -2,6 +2,7 @@
 // (shape indices, APSS asperity radii), write the study tables and per-level PLY meshes
 // (study/study_outputs.h); the figures and report come from scripts/plot_study.py.
 #include "commands.h"
+#include "arg_checks.h"
 #include "options.h"
 #include "terminal.h"
 
@@ -54,21 +55,21 @@ void addStudyCommand(CLI::App& app)
     auto* cmd = study->add_subcommand("shapes", "shape evolution under abrasion: indices and asperity radii per level, tables for the figures");
     struct Args {
         std::vector<std::string> inputs;
-        std::string out, grading;
+        std::string out, grading, levels = "2.5,5,10,20,30";
         StudyOptions study;
         ParticleArgs particle;
     };
     auto args = std::make_shared<Args>();
     cmd->add_option("inputs", args->inputs, "mesh files or folders of meshes")->required();
     cmd->add_option("-o,--out", args->out, "output folder")->required();
-    cmd->add_option("--levels", args->study.abrasion.levelsPct, "mass-loss levels, % (comma-separated, increasing)")
-        ->delimiter(',')->capture_default_str();
+    cmd->add_option("--levels", args->levels, "mass-loss levels, % (comma-separated, increasing)")->capture_default_str();
     cmd->add_option("--grading", args->grading, "grading limits CSV (sieve_mm,lower_pct,upper_pct) for the size-distribution figure");
     cmd->add_option("--filter-scale", args->study.apss.filterScale, "APSS neighbourhood, in units of each vertex's radius")->capture_default_str();
     args->particle.add(*cmd);
     cmd->callback([args] {
         ParticleOptions& po = args->particle.particle;
-        validate(po);
+        args->particle.validate();
+        args->study.abrasion.levelsPct = parseNumberList("--levels", args->levels);
         validateLevels(args->study.abrasion.levelsPct);
         validate(args->study.apss);
         args->study.density = po.density;
@@ -98,6 +99,8 @@ void addStudyCommand(CLI::App& app)
             } catch (const Error& e) {
                 const std::string msg = e.what();
                 errors[i] = msg.rfind(in[i], 0) == 0 ? msg : in[i] + ": " + msg;
+            } catch (const std::bad_alloc&) {
+                errors[i] = in[i] + ": out of memory while studying (lower --resolution)";
             }
             progress.step(stem);
         });

@@ -1,8 +1,10 @@
 // lsgrain vdb2mesh IN.vdb -o OUT.{stl,obj,ply}: zero iso-surface of a level-set grid.
 #include "commands.h"
+#include "arg_checks.h"
 #include "terminal.h"
 
 #include "lsgrain/error.h"
+#include "lsgrain/io/staging_folder.h"
 #include "lsgrain/io/vdb_file.h"
 #include "lsgrain/levelset/to_mesh.h"
 #include "lsgrain/mesh/save_mesh.h"
@@ -25,8 +27,17 @@ void addVdb2MeshCommand(CLI::App& app)
     cmd->add_option("--iso", args->iso, "iso-value, m (0 = the surface; must lie inside the narrow band)")
         ->capture_default_str();
     cmd->callback([args] {
+        refuseOverwrite(args->output, {args->input});
+        requireExtension(args->output, {".stl", ".obj", ".ply"}, "unknown mesh format");
+        checkOutputFile(args->output);
         const auto grids = readLevelSets(args->input);
         openvdb::FloatGrid::Ptr grid = grids.front();
+        if (args->grid.empty() && grids.size() > 1) {
+            std::string names;
+            for (const auto& g : grids) names += (names.empty() ? "" : ", ") + g->getName();
+            printWarning(args->input + " holds " + std::to_string(grids.size()) + " level sets (" + names + "); meshing '" +
+                         grid->getName() + "' (choose one with --grid)");
+        }
         if (!args->grid.empty()) {
             grid = nullptr;
             for (const auto& g : grids)
@@ -35,13 +46,14 @@ void addVdb2MeshCommand(CLI::App& app)
         }
         const double bg = grid->background();
         if (!(std::abs(args->iso) < bg))
-            throw Error("--iso " + CLI::detail::to_string(args->iso) + " m lies outside the narrow band (|iso| < " +
-                        CLI::detail::to_string(bg) + " m)");
+            throw Error(args->input + ": --iso " + num(args->iso) + " m lies outside grid '" + grid->getName() +
+                        "''s narrow band (|iso| < " + num(bg) + " m)");
         const Mesh mesh = levelSetToMesh(*grid, args->iso);
         if (mesh.empty()) throw Error(args->input + ": grid '" + grid->getName() + "' has an empty surface");
         throwIfInterrupted();
         saveMesh(mesh, args->output);
-        std::cerr << "lsgrain: wrote " << args->output << " (" << mesh.triangles.size() << " triangles)\n";
+        std::cerr << "lsgrain: wrote " << args->output << " (grid '" << grid->getName() << "', " << mesh.triangles.size()
+                  << " triangles)\n";
     });
 }
 

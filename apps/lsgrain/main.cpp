@@ -6,6 +6,7 @@
 #include "lsgrain/version.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <tbb/global_control.h>
 
@@ -39,10 +40,20 @@ int main(int argc, char** argv)
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        return app.exit(e);
+        // --help and --version end here with 0; every bad option is exit 1 (docs/cli.md), not
+        // CLI11's own codes (104-114).
+        return app.exit(e) == 0 ? 0 : 1;
     } catch (const lsgrain::Error& e) {
         std::fprintf(stderr, "lsgrain: error: %s\n", e.what());
         return lsgrain::cli::interrupted() ? 130 : 1;
+    } catch (const std::filesystem::filesystem_error& e) {
+        // A folder or file the system refused (read-only, not a folder, disk full): the user's to fix.
+        const std::string path = e.path1().empty() ? std::string("file system") : e.path1().string();
+        std::fprintf(stderr, "lsgrain: error: %s: %s\n", path.c_str(), e.code().message().c_str());
+        return 1;
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "lsgrain: error: out of memory (lower --resolution or the particle count)\n");
+        return 1;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "lsgrain: internal error: %s\n", e.what());
         return 2;

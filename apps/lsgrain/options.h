@@ -25,6 +25,12 @@ struct ParticleArgs {
                        "drop shells outside the main body below this fraction of its volume")
             ->capture_default_str();
     }
+    /// Every particle option checked up front (lsgrain::Error naming the bad one).
+    void validate() const
+    {
+        lsgrain::validate(particle);
+        lsgrain::validate(load().clean);
+    }
     MeshLoadOptions load() const
     {
         MeshLoadOptions o;

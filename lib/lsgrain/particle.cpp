@@ -3,6 +3,7 @@
 #include "lsgrain/levelset/from_mesh.h"
 #include "lsgrain/version.h"
 
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -20,11 +21,25 @@ void validate(const ParticleOptions& o)
         throw Error("Heaviside eps " + num(o.epsilonVoxels) + " voxels is out of range (0.5 to half-width - 1)");
 }
 
+void validateVoxelSize(double h, const std::string& context)
+{
+    const std::string where = context.empty() ? std::string() : context + ": ";
+    if (!std::isfinite(h) || !(h > 0.0)) throw Error(where + "voxel size " + num(h) + " m is not a positive number");
+    if (h < kMinVoxelSize)
+        throw Error(where + "voxel size " + num(h) + " m is below the smallest OpenVDB supports (" + num(kMinVoxelSize) +
+                    " m): lower the resolution or check the units");
+    if (h > kMaxVoxelSize)
+        throw Error(where + "voxel size " + num(h) + " m is above the largest for a particle (" + num(kMaxVoxelSize) +
+                    " m): check the units");
+}
+
 openvdb::FloatGrid::Ptr makeParticle(const LoadedMesh& lm, const ParticleOptions& options, const std::string& name)
 {
     validate(options);
     openvdb::initialize();
     const double deq = equivalentDiameter(lm.report.volume);
+    validateVoxelSize(deq / options.resolution, lm.source + " (D_eq " + num(deq) + " m at " +
+                                                    std::to_string(options.resolution) + " voxels per D_eq)");
     auto grid = levelSetFromMesh(lm.mesh, deq / options.resolution, options.halfWidthVoxels);
     grid->setName(name.empty() ? std::filesystem::path(lm.source).stem().string() : name);
     grid->insertMeta("lsgrain_source", openvdb::StringMetadata(lm.source));

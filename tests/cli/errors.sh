@@ -21,7 +21,7 @@ expect_error() {
   local lines; lines=$(grep -vc '^lsgrain: warning' "$work/stderr")
   if [ $rc -eq 0 ]; then bad "$name: exit 0"; return; fi
   if [ "$lines" -ne 1 ]; then bad "$name: $lines error lines: $(cat "$work/stderr")"; return; fi
-  if ! grep -qE "$pattern" "$work/stderr"; then bad "$name: message '$(cat "$work/stderr")' lacks /$pattern/"; return; fi
+  if ! grep -qE -- "$pattern" "$work/stderr"; then bad "$name: message '$(cat "$work/stderr")' lacks /$pattern/"; return; fi
   if [ -n "$(ls -A "$work/out")" ]; then bad "$name: left files: $(ls -A "$work/out")"; rm -f "$work/out"/* "$work/out"/.*tmp* 2>/dev/null; return; fi
   ok "$name ($(head -c 150 "$work/stderr"))"
 }
@@ -51,7 +51,7 @@ head -c 2000 "$work/good.vdb" > "$work/truncated.vdb"
 expect_error "vdb2mesh truncated" "truncated.vdb: cannot read VDB" vdb2mesh "$work/truncated.vdb" -o "$work/out/x.stl"
 expect_error "vdb2mesh grid" "no level-set grid named 'nope'" vdb2mesh "$work/good.vdb" --grid nope -o "$work/out/x.stl"
 expect_error "vdb2mesh format" "unknown mesh format" vdb2mesh "$work/good.vdb" -o "$work/out/x.xyz"
-expect_error "vdb2mesh iso" "outside the narrow band" vdb2mesh "$work/good.vdb" --iso 1 -o "$work/out/x.stl"
+expect_error "vdb2mesh iso" "good.vdb: --iso 1 m lies outside grid .*narrow band" vdb2mesh "$work/good.vdb" --iso 1 -o "$work/out/x.stl"
 
 # Inside-out input: same numbers as the original, with a warning.
 "$py" - "$good" "$work/flipped.stl" <<'PY'
@@ -116,6 +116,63 @@ expect_error "analyze truncated"     "contacts_0000000100.bin: truncated"       
 mv "$R/version.bin" "$R/contacts/contacts_0000000100.bin"
 expect_error "analyze version"       "contacts_0000000100.bin: contact snapshot format version 9" analyze "$R" --out "$work/out/an"
 expect_error "analyze no run"        "no contacts/ folder"                              analyze "$work/nowhere" --out "$work/out/an"
+
+# Issue 19 regressions. Exit codes: a bad option is 1 (CLI11's own codes were 104-114).
+for args in "shape" "shape $good --bogus" "abrade $good" "mesh2vdb $good" "vdb2mesh" "--threads x shape $good" "nosuchcommand"; do
+  # shellcheck disable=SC2086
+  "$bin" $args >/dev/null 2>"$work/stderr"; rc=$?
+  if [ $rc -eq 1 ] && [ "$(wc -l <"$work/stderr")" -eq 1 ]; then ok "parse error exit 1: $args"; else bad "parse error '$args': rc=$rc $(cat "$work/stderr")"; fi
+done
+"$bin" --help >/dev/null 2>&1 && "$bin" shape --help >/dev/null 2>&1 && "$bin" --version >/dev/null 2>&1 && ok "--help/--version exit 0" || bad "--help/--version"
+# Level names unique at the printed precision, strict lists, positive voxel sizes.
+expect_error "abrade levels 5,5.01"  "both named A05.0"          abrade "$good" --out "$work/out" --levels 5,5.01
+expect_error "abrade level 0.01"     "like the fresh particle"   abrade "$good" --out "$work/out" --levels 0.01
+expect_error "abrade levels 5,,10"   "--levels .*'' is not a number" abrade "$good" --out "$work/out" --levels 5,,10
+expect_error "abrade levels 5%"      "'5%' is not a number"      abrade "$good" --out "$work/out" --levels 5%
+expect_error "abrade voxel 0"        "--voxel-size: voxel size 0 m" abrade "$good" --out "$work/out" --voxel-size 0
+expect_error "study levels 5,,10"    "is not a number"           study shapes "$good" --out "$work/out" --levels 5,,10
+for f in -1 2 nan; do
+  expect_error "shape stray $f"      "stray-shell fraction"      shape "$good" --stray-shell-fraction $f --csv "$work/out/x.csv"
+done
+# Voxels below OpenVDB's smallest scale: a clear error, not an internal one (exit 2).
+expect_error "shape tiny (m read as mm)" "ballast_000.stl.*voxel size .* below the smallest" shape "$good" --units mm --csv "$work/out/x.csv"
+# Outputs that would overwrite an input, or whose name says another format.
+cp "$good" "$work/in.stl"
+expect_error "shape --csv INPUT"     "in.stl: is an input file"  shape "$work/in.stl" --csv "$work/in.stl"
+expect_error "mesh2vdb -o INPUT"     "in.stl: is an input file"  mesh2vdb "$work/in.stl" -o "$work/in.stl"
+expect_error "asperity -o x.stl"     "x.stl: asperity writes PLY" asperity "$good" -o "$work/out/x.stl"
+cmp -s "$good" "$work/in.stl" && ok "input left intact" || bad "input overwritten"
+# A bad --json must not leave the --csv behind (outputs are checked before any work).
+expect_error "shape bad --json"      "nodir/x.json: folder .* does not exist" shape "$good" --csv "$work/out/x.csv" --json "$work/nodir/x.json"
+# --out that is a file: one line naming it, exit 1 (was "internal error", exit 2).
+: > "$work/afile"
+expect_error "abrade --out FILE"     "afile: exists and is not a folder" abrade "$good" --out "$work/afile"
+expect_error "study --out FILE"      "afile: exists and is not a folder" study shapes "$good" --out "$work/afile"
+# A directory given as a mesh, a mesh too small for APSS: the file is named.
+expect_error "shape directory"       "bad: is a folder"           shape "$B" --csv "$work/out/x.csv"
+expect_error "asperity few vertices" "tetra.stl: mesh has 4 vertices, APSS needs at least" asperity "$B/tetra.stl" -o "$work/out/x.ply"
+# Batches: one bad input among good ones writes nothing; --skip-bad writes the good ones.
+expect_error "abrade batch"          "open.stl: mesh is open"     abrade "$good" "$B/open.stl" --out "$work/out" --levels 5
+"$bin" abrade "$good" "$B/open.stl" --out "$work/out/skip" --levels 5 --skip-bad 2>"$work/stderr"; rc=$?
+if [ $rc -eq 0 ] && grep -q "skipped.*open.stl" "$work/stderr" && [ -f "$work/out/skip/ballast_000.vdb" ] && [ ! -e "$work/out/skip/open.vdb" ] \
+   && [ "$(grep -c ballast_000 "$work/out/skip/abrasion.csv")" -eq 2 ] && [ -z "$(ls -A "$work/out/skip" | grep '^\.')" ]; then ok "abrade --skip-bad"
+else bad "abrade --skip-bad: rc=$rc $(cat "$work/stderr"); $(ls -A "$work/out/skip")"; fi
+rm -rf "$work/out"/* "$work/out"/.[!.]*
+# VDB files that are not usable level sets (written with pyopenvdb where present).
+if /usr/bin/python3 -c "import pyopenvdb" 2>/dev/null; then
+  /usr/bin/python3 - "$work/good.vdb" "$work" <<'PY'
+import sys, math, pyopenvdb as vdb
+g = vdb.readAll(sys.argv[1])[0][0]
+def save(name, grid): vdb.write(sys.argv[2] + "/" + name, grids=[grid])
+n = g.deepCopy(); acc = n.getAccessor(); ijk = next(n.iterOnValues())["min"]
+acc.setValueOn(ijk, float("nan")); save("nan.vdb", n)
+f = g.deepCopy(); f.mapAll(lambda v: -v); f.background = -g.background; save("flipped.vdb", f)
+k = g.deepCopy(); k.transform = vdb.createLinearTransform(voxelSize=1000.0); save("km.vdb", k)
+PY
+  expect_error "vdb2mesh NaN"     "nan.vdb: grid .*non-finite"          vdb2mesh "$work/nan.vdb" -o "$work/out/x.stl"
+  expect_error "vdb2mesh flipped" "flipped.vdb: grid .*inside-out"      vdb2mesh "$work/flipped.vdb" -o "$work/out/x.stl"
+  expect_error "vdb2mesh 1 km"    "km.vdb: grid .*voxel size 1000 m"    vdb2mesh "$work/km.vdb" -o "$work/out/x.stl"
+else echo "skip: pyopenvdb absent, VDB content checks not run through a second writer"; fi
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

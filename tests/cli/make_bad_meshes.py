@@ -3,7 +3,8 @@
 
 usage: make_bad_meshes.py GOOD.stl OUTDIR
 writes open.stl (last 3 triangles removed), empty.stl, garbage.stl, nan.stl (one NaN coordinate),
-flat.stl (closed but zero volume: two triangles back to back), huge.stl (coordinates x 1e9).
+flat.stl (closed but zero volume: two triangles back to back), huge.stl (coordinates x 1e9),
+tetra.stl (a closed 30 mm tetrahedron: 4 vertices, too few for APSS).
 """
 import os
 import struct
@@ -42,3 +43,5 @@ for t in tris:
     v = list(struct.unpack_from("<12f", t))
     big.append(struct.pack("<12fH", *(v[:3] + [x * 1e9 for x in v[3:]]), 0))
 stl("huge.stl", big)
+p0, p1, p2, p3 = (0.0, 0.0, 0.0), (0.03, 0.0, 0.0), (0.0, 0.03, 0.0), (0.0, 0.0, 0.03)
+stl("tetra.stl", [tri(p0, p2, p1), tri(p0, p1, p3), tri(p0, p3, p2), tri(p1, p2, p3)])

@@ -17,6 +17,15 @@ void validateLevels(const std::vector<double>& levels)
         if (i > 0 && !(levels[i] > levels[i - 1]))
             throw Error("mass-loss levels must increase strictly (got " + num(levels[i - 1]) + " then " +
                         num(levels[i]) + ")");
+        // Grids and files are named at 0.1 % (A05.0): two levels, or a level and the fresh A00.0,
+        // must not share a name.
+        const std::string name = levelName(levels[i]);
+        if (name == levelName(0.0))
+            throw Error("mass-loss level " + num(levels[i]) + " % is named " + name +
+                        " like the fresh particle: levels are named to 0.1 %");
+        if (i > 0 && name == levelName(levels[i - 1]))
+            throw Error("mass-loss levels " + num(levels[i - 1]) + " and " + num(levels[i]) + " % are both named " + name +
+                        ": levels are named to 0.1 %");
     }
 }
 

@@ -27,7 +27,8 @@ struct AbrasionLevel {
     openvdb::FloatGrid::Ptr grid;
 };
 
-/// Throws lsgrain::Error unless every level lies in (0, 100) and they increase strictly.
+/// Throws lsgrain::Error unless every level lies in (0, 100), they increase strictly, and their
+/// names (levelName, 0.1 %) differ from each other and from the fresh particle's A00.0.
 void validateLevels(const std::vector<double>& levelsPct);
 
 /// "A02.5" for 2.5 %.

@@ -256,7 +256,7 @@ double ApssCurvatures::value(std::size_t v, CurvatureKind kind) const
 ApssCurvatures apssCurvatures(const Mesh& mesh, const ApssOptions& options)
 {
     validate(options);
-    if (mesh.vertices.size() < std::size_t(options.radiusNeighbours)) throw Error("mesh has too few vertices for APSS");
+    if (mesh.vertices.size() < std::size_t(options.radiusNeighbours)) throw Error("mesh has " + std::to_string(mesh.vertices.size()) + " vertices, APSS needs at least " + std::to_string(options.radiusNeighbours));
     const Apss apss(mesh, options);
     ApssCurvatures out;
     out.meanRadius = apss.meanRadius();

@@ -2,6 +2,7 @@
 
 #include "lsgrain/error.h"
 #include "lsgrain/io/atomic_file.h"
+#include "lsgrain/levelset/check_level_set.h"
 #include "lsgrain/version.h"
 
 #include <filesystem>
@@ -42,6 +43,7 @@ std::vector<openvdb::FloatGrid::Ptr> readLevelSets(const std::string& path)
         throw Error(path + ": cannot read VDB: " + e.what());
     }
     if (out.empty()) throw Error(path + ": holds no float level-set grid");
+    for (const auto& g : out) checkLevelSet(*g, path + ": grid '" + g->getName() + "'");
     return out;
 }
 

@@ -1,6 +1,7 @@
 #include "lsgrain/levelset/from_mesh.h"
 
 #include "lsgrain/error.h"
+#include "lsgrain/particle_options.h"
 
 #include <cmath>
 #include <numeric>
@@ -56,7 +57,7 @@ std::vector<std::vector<int>> components(const Mesh& mesh)
 
 openvdb::FloatGrid::Ptr levelSetFromMesh(const Mesh& mesh, double voxelSize, double halfWidthVoxels)
 {
-    if (!(voxelSize > 0.0) || !std::isfinite(voxelSize)) throw Error("voxel size must be positive");
+    validateVoxelSize(voxelSize, "");
     if (!(halfWidthVoxels >= 2.0)) throw Error("narrow-band half-width must be at least 2 voxels");
     const auto xform = openvdb::math::Transform::createLinearTransform(voxelSize);
     const float hw = float(halfWidthVoxels);

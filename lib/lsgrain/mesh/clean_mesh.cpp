@@ -79,9 +79,17 @@ double windingNumber(const Mesh& mesh, const std::vector<std::array<int, 3>>& tr
     return omega / (4.0 * M_PI);
 }
 
+void validate(const CleanOptions& options)
+{
+    const double f = options.strayShellFraction;
+    if (!(f >= 0.0 && f < 1.0))
+        throw Error("stray-shell fraction " + num(f) + " is out of range (0 to below 1 of the main body's volume)");
+}
+
 Mesh cleanMesh(const Mesh& soup, const std::string& name, const CleanOptions& options,
                MeshReport& report, const WarningSink& warnings)
 {
+    validate(options);
     report = MeshReport{};
     report.inputVertices = soup.vertices.size();
     report.inputTriangles = soup.triangles.size();

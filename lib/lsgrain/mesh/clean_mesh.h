@@ -38,6 +38,10 @@ struct CleanOptions {
     double strayShellFraction = 0.01;
 };
 
+/// Throws lsgrain::Error unless 0 <= strayShellFraction < 1 (at 1 an equal second body would be
+/// dropped as debris).
+void validate(const CleanOptions& options);
+
 Mesh cleanMesh(const Mesh& soup, const std::string& name, const CleanOptions& options,
                MeshReport& report, const WarningSink& warnings = {});
 

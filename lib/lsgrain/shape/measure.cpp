@@ -15,8 +15,9 @@ std::vector<Eigen::Vector3d> levelSetNormals(const openvdb::FloatGrid& grid, con
     // remove the iso-surface's faceting (sphere: 0.8 -> 0.3 deg), short enough to keep edges sharp
     // (a half-voxel step blurs a cube's edges and loses 1.1 deg of its alpha_p).
     const double h = 0.25 * grid.voxelSize()[0];
-    openvdb::tools::GridSampler<openvdb::FloatGrid::ConstAccessor, openvdb::tools::BoxSampler> s(
-        grid.getConstAccessor(), grid.transform());
+    // GridSampler keeps a reference to its accessor: the accessor must outlive it (issue 19).
+    const openvdb::FloatGrid::ConstAccessor acc = grid.getConstAccessor();
+    openvdb::tools::GridSampler<openvdb::FloatGrid::ConstAccessor, openvdb::tools::BoxSampler> s(acc, grid.transform());
     std::vector<Eigen::Vector3d> out(surface.triangles.size());
     for (std::size_t i = 0; i < surface.triangles.size(); ++i) {
         const auto& t = surface.triangles[i];

@@ -4,13 +4,13 @@
 #include "lsgrain/error.h"
 #include "lsgrain/io/ply_scalars.h"
 #include "lsgrain/io/shape_json.h"
+#include "lsgrain/io/staging_folder.h"
 #include "lsgrain/io/text_file.h"
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -28,14 +28,9 @@ std::string cell(double v)
 
 void writeStudyOutputs(const std::string& dir, const std::vector<ParticleStudy>& studies, const nlohmann::json& settings)
 {
-    const fs::path out(dir), stage = out / (".study.staging" + std::to_string(::getpid()));
-    fs::create_directories(out);
-    fs::remove_all(stage);
+    StagingFolder staging(dir);
+    const fs::path stage(staging.path());
     fs::create_directories(stage / "meshes");
-    struct Cleanup {
-        fs::path p;
-        ~Cleanup() { std::error_code ec; fs::remove_all(p, ec); }
-    } cleanup{stage};
 
     std::ostringstream csv, hist, psd;
     csv << "particle,level_pct,mass_loss_pct,deq_m,volume_m3,area_m2,flakiness_F,elongation_E,zingg,alpha_p_deg,"
@@ -83,10 +78,7 @@ void writeStudyOutputs(const std::string& dir, const std::vector<ParticleStudy>&
     writeTextFile((stage / "ra_histograms.csv").string(), hist.str());
     writeTextFile((stage / "psd.csv").string(), psd.str());
     writeTextFile((stage / "settings.json").string(), settings.dump(1) + "\n");
-    fs::create_directories(out / "meshes");
-    for (const auto& e : fs::directory_iterator(stage / "meshes")) fs::rename(e.path(), out / "meshes" / e.path().filename());
-    for (const char* f : {"study.csv", "study.json", "ra_histograms.csv", "psd.csv", "settings.json"})
-        fs::rename(stage / f, out / f);
+    staging.commit();
 }
 
 }  // namespace lsgrain

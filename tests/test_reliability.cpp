@@ -1,0 +1,162 @@
+// Issue 19 regressions in the library: voxel-size range, level names, level-set checks on read,
+// staging folders (all or nothing), clean-mesh option checks, the sampler's accessor lifetime.
+#include "support.h"
+
+#include "lsgrain/abrasion/abrade_levels.h"
+#include "lsgrain/io/staging_folder.h"
+#include "lsgrain/io/vdb_file.h"
+#include "lsgrain/levelset/check_level_set.h"
+#include "lsgrain/levelset/from_mesh.h"
+#include "lsgrain/levelset/grid_mass.h"
+#include "lsgrain/particle.h"
+#include "lsgrain/shape/measure_level_set.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+
+namespace {
+
+/// Icosphere of equivalent diameter `deq` (m), as loadMesh would return it.
+lsgrain::LoadedMesh sphereOfDiameter(double deq, const std::string& name)
+{
+    const lsgrain::Mesh unit = test::icosphere(4);
+    const double v = test::polyhedral(unit).volume;
+    const double s = deq / std::cbrt(6.0 * v / M_PI);
+    return test::asLoaded(test::scaled(unit, {s, s, s}), name);
+}
+
+fs::path scratch(const std::string& name)
+{
+    const fs::path p = fs::temp_directory_path() / ("lsgrain_reliability_" + name);
+    fs::remove_all(p);
+    fs::create_directories(p);
+    return p;
+}
+
+std::size_t entries(const fs::path& dir)
+{
+    return std::size_t(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+}
+
+}  // namespace
+
+TEST_CASE("voxels below OpenVDB's smallest scale are refused with the file named", "[reliability]")
+{
+    // 0.62 mm at N = 50: 12.4 um voxels, which OpenVDB's transform cannot hold (was an
+    // ArithmeticError, exit 2).
+    const auto small = sphereOfDiameter(0.62e-3, "grain.stl");
+    REQUIRE_THROWS_WITH(lsgrain::makeParticle(small, {}), Contains("grain.stl") && Contains("voxel size") &&
+                                                             Contains("below the smallest"));
+    REQUIRE_THROWS_AS(lsgrain::levelSetFromMesh(small.mesh, 1e-6, 5.0), lsgrain::Error);
+    REQUIRE_THROWS_AS(lsgrain::levelSetFromMesh(small.mesh, 1e3, 5.0), lsgrain::Error);
+    REQUIRE_THROWS_AS(lsgrain::validateVoxelSize(std::nan(""), "x"), lsgrain::Error);
+}
+
+TEST_CASE("the smallest supported voxel gives a correct particle", "[reliability]")
+{
+    // D_eq 1 mm at N = 50: voxel 20 um, just above kMinVoxelSize. The Appendix volume must match
+    // the icosphere's exact volume as it does at ballast size: 1 % covers the N = 50 bias seen in
+    // test_mass_properties at any scale (the computation is scale-free in voxels).
+    const auto grain = sphereOfDiameter(1.0e-3, "grain.stl");
+    const auto grid = lsgrain::makeParticle(grain, {});
+    REQUIRE(grid->voxelSize()[0] == Approx(2.0e-5).epsilon(1e-9));
+    const double exact = test::polyhedral(grain.mesh).volume;
+    CHECK(lsgrain::massProperties(*grid, 2700.0).volume == Approx(exact).epsilon(0.01));
+}
+
+TEST_CASE("level names must differ at their printed precision", "[reliability][abrasion]")
+{
+    REQUIRE_NOTHROW(lsgrain::validateLevels({2.5, 5, 10, 20, 30}));
+    REQUIRE_NOTHROW(lsgrain::validateLevels({0.1, 0.2}));
+    REQUIRE_THROWS_WITH(lsgrain::validateLevels({5, 5.01}), Contains("both named A05.0"));
+    REQUIRE_THROWS_WITH(lsgrain::validateLevels({0.01}), Contains("like the fresh particle"));
+    REQUIRE_THROWS_WITH(lsgrain::validateLevels({5, 4}), Contains("increase strictly"));
+    REQUIRE_THROWS_AS(lsgrain::validateLevels({std::nan("")}), lsgrain::Error);
+}
+
+TEST_CASE("a stray-shell fraction outside [0, 1) is refused", "[reliability][mesh]")
+{
+    lsgrain::CleanOptions o;
+    for (double f : {-1.0, 1.0, 2.0, std::nan("")}) {
+        o.strayShellFraction = f;
+        REQUIRE_THROWS_WITH(lsgrain::validate(o), Contains("stray-shell fraction"));
+    }
+    o.strayShellFraction = 0.0;
+    REQUIRE_NOTHROW(lsgrain::validate(o));
+}
+
+TEST_CASE("level sets read from outside are checked: NaN, voxel size, sign", "[reliability][io]")
+{
+    const fs::path dir = scratch("vdb");
+    const auto good = lsgrain::makeParticle(sphereOfDiameter(0.03, "s.stl"), {});
+    REQUIRE_NOTHROW(lsgrain::checkLevelSet(*good, "good"));
+
+    auto nanGrid = good->deepCopy();
+    nanGrid->tree().setValueOn(nanGrid->tree().cbeginValueOn().getCoord(), std::nanf(""));
+    lsgrain::writeVdb((dir / "nan.vdb").string(), {nanGrid});
+    REQUIRE_THROWS_WITH(lsgrain::readLevelSets((dir / "nan.vdb").string()), Contains("nan.vdb") && Contains("non-finite"));
+
+    // A sign-flipped grid (inside positive): background -halfWidth*dx.
+    auto flipped = good->deepCopy();
+    for (auto it = flipped->tree().beginValueAll(); it; ++it) it.setValue(-*it);
+    flipped->tree().root().setBackground(-good->background(), false);
+    lsgrain::writeVdb((dir / "flipped.vdb").string(), {flipped});
+    REQUIRE_THROWS_WITH(lsgrain::readLevelSets((dir / "flipped.vdb").string()), Contains("flipped.vdb") && Contains("inside-out"));
+
+    auto huge = good->deepCopy();
+    huge->setTransform(openvdb::math::Transform::createLinearTransform(1000.0));
+    lsgrain::writeVdb((dir / "huge.vdb").string(), {huge});
+    REQUIRE_THROWS_WITH(lsgrain::readLevelSets((dir / "huge.vdb").string()), Contains("huge.vdb") && Contains("voxel size 1000 m"));
+
+    lsgrain::writeVdb((dir / "good.vdb").string(), {good});
+    REQUIRE(lsgrain::readLevelSets((dir / "good.vdb").string()).size() == 1);
+}
+
+TEST_CASE("a staging folder leaves nothing unless committed, and merges folders", "[reliability][io]")
+{
+    const fs::path dir = scratch("staging");
+    {
+        lsgrain::StagingFolder s(dir.string());
+        std::ofstream(s.file("a.txt")) << "a";
+        REQUIRE(entries(dir) == 1);  // only the hidden staging folder
+    }
+    REQUIRE(entries(dir) == 0);
+    fs::create_directories(dir / "meshes");
+    std::ofstream(dir / "meshes" / "old.ply") << "old";
+    {
+        lsgrain::StagingFolder s(dir.string());
+        fs::create_directories(s.file("meshes"));
+        std::ofstream(s.file("meshes/new.ply")) << "new";
+        std::ofstream(s.file("table.csv")) << "t";
+        s.commit();
+    }
+    REQUIRE(fs::exists(dir / "meshes" / "old.ply"));
+    REQUIRE(fs::exists(dir / "meshes" / "new.ply"));
+    REQUIRE(fs::exists(dir / "table.csv"));
+    REQUIRE(entries(dir) == 2);
+
+    std::ofstream(dir / "afile") << "x";
+    REQUIRE_THROWS_WITH(lsgrain::StagingFolder((dir / "afile").string()), Contains("afile: exists and is not a folder"));
+    REQUIRE_THROWS_WITH(lsgrain::checkOutputFile((dir / "nowhere" / "x.csv").string()), Contains("does not exist"));
+    REQUIRE_THROWS_WITH(lsgrain::checkOutputFile(dir.string()), Contains("is a folder"));
+}
+
+TEST_CASE("measuring twice gives identical alpha_p (normals sample a live accessor)", "[reliability][shape]")
+{
+    // The sampler once held a destroyed temporary accessor (stack-use-after-scope): the sanitizer
+    // job (scripts/sanitize.sh) runs this test and fails on it. Here: two measurements with other
+    // work between them agree exactly, and a sphere's alpha_p is near 0 (0.3 deg is the faceting
+    // floor documented in measure.cpp).
+    const auto grid = lsgrain::makeParticle(sphereOfDiameter(0.03, "s.stl"), {});
+    const auto a = lsgrain::measureLevelSet(*grid, 2700.0);
+    const auto other = lsgrain::makeParticle(sphereOfDiameter(0.02, "t.stl"), {});
+    const auto b = lsgrain::measureLevelSet(*grid, 2700.0);
+    REQUIRE(a.indices.alphaPDeg == b.indices.alphaPDeg);
+    CHECK(a.indices.alphaPDeg < 1.0);
+    CHECK(other->activeVoxelCount() > 0);
+}
