@@ -27,6 +27,7 @@ add_library(lsgrain
   lsgrain/abrasion/band_redistance.cpp
   lsgrain/abrasion/abrade_levels.cpp
   lsgrain/abrasion/write_abrasion.cpp
+  lsgrain/abrasion/abrade_files.cpp
   lsgrain/io/abrasion_table.cpp
   lsgrain/io/text_file.cpp
   lsgrain/io/ply_scalars.cpp

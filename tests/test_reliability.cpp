@@ -160,3 +160,16 @@ TEST_CASE("measuring twice gives identical alpha_p (normals sample a live access
     CHECK(a.indices.alphaPDeg < 1.0);
     CHECK(other->activeVoxelCount() > 0);
 }
+
+TEST_CASE("a voxel size option gives every particle exactly that voxel", "[reliability]")
+{
+    // Was: D_eq/h rounded to an integer resolution per particle, so voxels differed from h.
+    lsgrain::ParticleOptions o;
+    o.voxelSize = 4.1e-4;
+    for (double deq : {0.021, 0.0337, 0.05}) {
+        const auto g = lsgrain::makeParticle(sphereOfDiameter(deq, "s.stl"), o);
+        CHECK(g->voxelSize()[0] == o.voxelSize);
+    }
+    o.voxelSize = -1.0;
+    REQUIRE_THROWS_AS(lsgrain::validate(o), lsgrain::Error);
+}

@@ -4,38 +4,11 @@
 #include "options.h"
 #include "terminal.h"
 
-#include "lsgrain/abrasion/write_abrasion.h"
-#include "lsgrain/io/staging_folder.h"
-#include "lsgrain/io/vdb_file.h"
-#include "lsgrain/particle.h"
+#include "lsgrain/abrasion/abrade_files.h"
 
-#include <cstdio>
-#include <filesystem>
 #include <iostream>
-#include <map>
-#include <mutex>
-#include <tbb/parallel_for.h>
 
 namespace lsgrain::cli {
-namespace {
-
-openvdb::FloatGrid::Ptr loadParticle(const std::string& path, const ParticleArgs& pa, double voxelSize)
-{
-    if (std::filesystem::path(path).extension() == ".vdb") return readLevelSets(path).front();
-    const LoadedMesh mesh = loadMesh(path, pa.load(), printWarning);
-    ParticleOptions o = pa.particle;
-    const double deq = equivalentDiameter(mesh.report.volume);
-    if (voxelSize > 0.0) {
-        const double n = deq / voxelSize;
-        if (n < 20.0)
-            throw Error(path + ": particle too small for the voxel size (D_eq/voxel = " + num(n) +
-                        ", abrasion needs at least 20)");
-        o.resolution = int(std::lround(n));
-    }
-    return makeParticle(mesh, o);
-}
-
-}  // namespace
 
 void addAbradeCommand(CLI::App& app)
 {
@@ -63,75 +36,25 @@ void addAbradeCommand(CLI::App& app)
     cmd->add_flag("--skip-bad", args->skipBad, "warn about inputs that fail and write the others");
     args->particle.add(*cmd);
     cmd->callback([args, voxelOpt] {
-        ParticleOptions& po = args->particle.particle;
-        args->particle.validate();
-        args->abrasion.levelsPct = parseNumberList("--levels", args->levels);
-        validateLevels(args->abrasion.levelsPct);
-        validate(args->abrasion.flow);
-        if (voxelOpt->count() > 0) validateVoxelSize(args->voxelSize, "--voxel-size");
-        else args->voxelSize = 0.0;
-        if (po.resolution < 20 && args->voxelSize <= 0.0)
-            throw Error("resolution " + std::to_string(po.resolution) + " is too coarse for abrasion (need at least 20 voxels per D_eq)");
-        const auto& in = args->inputs;
-        std::map<std::string, std::string> stems;  // outputs are named by stem: they must differ
-        std::vector<std::string> outputs{args->out + "/abrasion.csv", args->out + "/abrasion.json"};
-        for (const auto& f : in) {
-            const std::string stem = std::filesystem::path(f).stem().string();
-            auto [it, fresh] = stems.emplace(stem, f);
-            if (!fresh) throw Error(f + ": same file stem as " + it->second + " (outputs would collide)");
-            for (const std::string tail : {".vdb", "_levels.csv", "_levels.json"}) outputs.push_back(args->out + "/" + stem + tail);
-            for (double pct : args->abrasion.levelsPct)
-                outputs.push_back(args->out + "/" + stem + "_" + levelName(pct) + "." + args->meshFormat);
-            outputs.push_back(args->out + "/" + stem + "_" + levelName(0.0) + "." + args->meshFormat);
+        AbradeFilesOptions o;
+        o.abrasion = args->abrasion;
+        o.abrasion.levelsPct = parseNumberList("--levels", args->levels);
+        o.particle = args->particle.particle;
+        if (voxelOpt->count() > 0) {
+            validateVoxelSize(args->voxelSize, "--voxel-size");
+            o.particle.voxelSize = args->voxelSize;
         }
-        for (const auto& o : outputs) refuseOverwrite(o, in);
-        // Every file goes to a staging folder first: all or nothing (docs/cli.md, "Batches").
-        StagingFolder stage(args->out);
-        std::vector<std::vector<AbrasionRow>> rows(in.size());
-        std::vector<std::string> errors(in.size());
-        Progress progress("abrade", in.size());
-        std::mutex statusMutex;
-        tbb::parallel_for(std::size_t(0), in.size(), [&](std::size_t i) {
-            const std::string stem = std::filesystem::path(in[i]).stem().string();
-            try {
-                throwIfInterrupted();
-                const auto grid = loadParticle(in[i], args->particle, args->voxelSize);
-                const double last = args->abrasion.levelsPct.back();
-                const auto levels = abradeToLevels(*grid, args->abrasion, [&](const FireyFlow& f) {
-                    char buf[160];
-                    std::snprintf(buf, sizeof buf, "%s: %.2f %% of %.1f %% mass loss, step %lld", stem.c_str(),
-                                  100.0 * f.massLoss(), last, (long long)f.steps());
-                    progress.show(buf);
-                    return !interrupted();
-                });
-                throwIfInterrupted();
-                rows[i] = writeAbrasionOutputs(stage.path(), stem, levels, args->meshFormat, po.density);
-            } catch (const Error& e) {
-                const std::string msg = e.what();
-                errors[i] = msg.rfind(in[i], 0) == 0 ? msg : in[i] + ": " + msg;
-            } catch (const std::bad_alloc&) {
-                errors[i] = in[i] + ": out of memory while abrading (lower --resolution)";
-            }
-            progress.step(stem);
-        });
-        if (interrupted()) throw Error("interrupted: nothing written");
-        std::vector<AbrasionRow> all;
-        std::size_t done = 0;
-        for (std::size_t i = 0; i < in.size(); ++i) {
-            if (errors[i].empty()) {
-                all.insert(all.end(), rows[i].begin(), rows[i].end());
-                ++done;
-            } else if (args->skipBad) {
-                printWarning("skipped " + errors[i]);
-            } else {
-                throw Error(errors[i]);
-            }
-        }
-        if (done == 0) throw Error("no input could be abraded");
-        writeAbrasionCsv(stage.file("abrasion.csv"), all);
-        writeAbrasionJson(stage.file("abrasion.json"), all);
-        stage.commit();
-        std::cerr << "lsgrain: abraded " << done << " particle(s) to " << args->abrasion.levelsPct.size()
+        o.load = args->particle.load();
+        o.meshFormat = args->meshFormat;
+        o.skipBad = args->skipBad;
+        Progress progress("abrade", args->inputs.size());
+        Callbacks cb;
+        cb.warn = printWarning;
+        cb.status = [&](const std::string& s) { progress.show(s); };
+        cb.itemDone = [&](const std::string& s) { progress.step(s); };
+        cb.stop = interrupted;
+        const AbradeFilesResult r = abradeFiles(args->inputs, args->out, o, cb);
+        std::cerr << "lsgrain: abraded " << r.written.size() << " particle(s) to " << o.abrasion.levelsPct.size()
                   << " levels; table " << args->out << "/abrasion.csv\n";
     });
 }

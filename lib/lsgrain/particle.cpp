@@ -11,6 +11,7 @@ namespace lsgrain {
 
 void validate(const ParticleOptions& o)
 {
+    if (o.voxelSize != 0.0) validateVoxelSize(o.voxelSize, "voxel size option");
     if (!(o.resolution >= 8 && o.resolution <= 1000))
         throw Error("resolution " + std::to_string(o.resolution) + " is out of range (8 to 1000 voxels per D_eq)");
     if (!(o.halfWidthVoxels >= 3.0 && o.halfWidthVoxels <= 20.0))
@@ -38,14 +39,14 @@ openvdb::FloatGrid::Ptr makeParticle(const LoadedMesh& lm, const ParticleOptions
     validate(options);
     openvdb::initialize();
     const double deq = equivalentDiameter(lm.report.volume);
-    validateVoxelSize(deq / options.resolution, lm.source + " (D_eq " + num(deq) + " m at " +
-                                                    std::to_string(options.resolution) + " voxels per D_eq)");
-    auto grid = levelSetFromMesh(lm.mesh, deq / options.resolution, options.halfWidthVoxels);
+    const double h = options.voxelSize > 0.0 ? options.voxelSize : deq / options.resolution;
+    validateVoxelSize(h, lm.source + " (D_eq " + num(deq) + " m at " + num(deq / h) + " voxels per D_eq)");
+    auto grid = levelSetFromMesh(lm.mesh, h, options.halfWidthVoxels);
     grid->setName(name.empty() ? std::filesystem::path(lm.source).stem().string() : name);
     grid->insertMeta("lsgrain_source", openvdb::StringMetadata(lm.source));
     grid->insertMeta("lsgrain_units", openvdb::StringMetadata(toString(lm.units)));
     grid->insertMeta("lsgrain_deq_m", openvdb::DoubleMetadata(deq));
-    grid->insertMeta("lsgrain_resolution", openvdb::Int32Metadata(options.resolution));
+    grid->insertMeta("lsgrain_resolution", openvdb::Int32Metadata(int(std::lround(deq / h))));
     grid->insertMeta("lsgrain_half_width_voxels", openvdb::DoubleMetadata(options.halfWidthVoxels));
     grid->insertMeta("lsgrain_version", openvdb::StringMetadata(LSGRAIN_VERSION));
     return grid;

@@ -16,6 +16,7 @@ void validateVoxelSize(double voxelSize, const std::string& context);
 
 struct ParticleOptions {
     int resolution = 50;          ///< N = D_eq / voxel size (paper: D/d_grid = 50)
+    double voxelSize = 0.0;       ///< m; > 0: this voxel for every particle, instead of `resolution`
     double halfWidthVoxels = 5.0; ///< narrow band each side, voxels (curvature flow needs ~5)
     double density = 2700.0;      ///< kg/m^3 (granite-like ballast)
     double epsilonVoxels = 1.5;   ///< smoothed-Heaviside half-width, voxels (Appendix A.1)
