@@ -53,7 +53,7 @@ add_library(lsgrain
   lsgrain/triaxial/triaxial_config.cpp
   lsgrain/triaxial/shape_library.cpp
   lsgrain/triaxial/triaxial_run.cpp
-  lsgrain/triaxial/checkpoint_guard.cpp lsgrain/triaxial/run_estimate.cpp
+  lsgrain/triaxial/checkpoint_guard.cpp lsgrain/triaxial/run_estimate.cpp lsgrain/triaxial/triaxial_specimen.cpp
   lsgrain/io/vtp_file.cpp
   lsgrain/generate/superellipsoid.cpp
   lsgrain/micro/contact_snapshot.cpp

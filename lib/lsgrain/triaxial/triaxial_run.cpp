@@ -3,13 +3,13 @@
 #include "lsgrain/dem/core_solid_fraction.h"
 #include "lsgrain/dem/love_weber.h"
 #include "lsgrain/dem/servo_wall.h"
-#include "lsgrain/dem/specimen.h"
 #include "lsgrain/dem/vtk_snapshots.h"
 #include "lsgrain/error.h"
 #include "lsgrain/io/atomic_file.h"
 #include "lsgrain/micro/micro_measures.h"
 #include "lsgrain/triaxial/checkpoint_guard.h"
 #include "lsgrain/triaxial/shape_library.h"
+#include "lsgrain/triaxial/triaxial_specimen.h"
 
 #include <Eigen/Eigenvalues>
 #include <chrono>
@@ -207,6 +207,26 @@ struct TriaxialRun::Impl {
         return times;
     }
 
+    /// The loose specimen and the first forces (the time step's stability, initial overlaps), after
+    /// the memory check; errors name the config (no file exists yet).
+    void placeSpecimen(const std::vector<int>& which, double L)
+    {
+        const std::string cfg = c.path.empty() ? "triaxial" : c.path;
+        const TriaxialEstimate est = estimateTriaxialRun(c, shapes, which, setup.availableMemoryBytes > 0 ? setup.availableMemoryBytes : availableMemoryBytes());
+        checkMemory(est, c);
+        if (setup.estimate) setup.estimate(est);
+        stage = "placing " + std::to_string(which.size()) + " bodies";
+        placeTriaxialSpecimen(*sim, c, shapes, which, L, setup.placing);
+        setAreas();
+        stage = "computing the first forces of " + std::to_string(which.size()) + " bodies";
+        try {
+            sim->computeForces();
+        } catch (const Error& e) {
+            const bool dt = std::string(e.what()).find("stability limit") != std::string::npos;
+            throw Error(cfg + ": " + e.what() + (dt ? " (lower integration.time_step_factor, now " + num(c.timeStepFactor) + ")" : ""));
+        }
+    }
+
     void build(bool resume)
     {
         // Every check that can fail comes before the first file (issue 19): folder, checkpoint,
@@ -241,24 +261,7 @@ struct TriaxialRun::Impl {
             times = restore(*cp);
             cp.reset();
         } else {
-            const TriaxialEstimate est = estimateTriaxialRun(c, shapes, which, setup.availableMemoryBytes > 0 ? setup.availableMemoryBytes : availableMemoryBytes());
-            if (setup.estimate) setup.estimate(est);
-            checkMemory(est, c);
-            stage = "placing " + std::to_string(n) + " bodies";
-            SpecimenOptions sp;
-            sp.box = L, sp.seed = c.seed, sp.progress = setup.placing;
-            for (const Body& b : randomSpecimen(shapes, which, sp)) sim->addBody(b);
-            for (int a = 0; a < 3; ++a)
-                for (const double s : {-1.0, 1.0}) {
-                    Wall w;
-                    w.normal = -s * Eigen::Vector3d::Unit(a);
-                    w.point = s * 0.5 * L * Eigen::Vector3d::Unit(a);
-                    sim->addWall(w);
-                }
-            sim->setFriction(0);
-            setAreas();
-            stage = "computing the first forces of " + std::to_string(n) + " bodies";
-            sim->computeForces();
+            placeSpecimen(which, L);
         }
         stage = "writing the run folder";
         const bool created = !std::filesystem::exists(dir);

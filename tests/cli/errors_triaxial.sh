@@ -1,0 +1,93 @@
+#!/usr/bin/env bash
+# lsgrain triaxial errors (issue 19): each case exits 1 with ONE stderr line naming the file or
+# folder and the problem, and leaves no file behind (nothing is created before every check has
+# passed); a resume with a changed config or a corrupt checkpoint is refused and changes nothing.
+# usage: errors_triaxial.sh LSGRAIN WORKDIR
+set -u
+bin=$1; work=$2
+rm -rf "$work"; mkdir -p "$work"
+py=$(command -v python3) || { echo "SKIP: python3 is needed to flip checkpoint bytes"; exit 77; }
+"$bin" generate --out "$work/shapes" --count 1 --seed 3 >/dev/null 2>&1 || { echo "FAIL: generate"; exit 1; }
+pass=0; fail=0
+ok()  { pass=$((pass+1)); echo "ok   $1"; }
+bad() { fail=$((fail+1)); echo "FAIL $1"; }
+
+# config NAME EXTRA: a small config (8 copies of one generated shape) with EXTRA lines in [shapes] or after.
+config() {
+  printf '[shapes]\nfiles = ["shapes/ballast_000.stl"]\ncopies = 8\nnodes = 200\nresolution = 20\n%b\n' "${2:-}" > "$work/$1.toml"
+}
+# ([integration] last: a line appended to it lands there)
+tail_cfg='[shear]\nstrain_rate = 0.0005\n[specimen]\nsolid_fraction = 0.04\n[contact]\nmode = "deepest"\nrestitution = 0.5\n[output]\nevery = 100\ncheckpoint_every = 100000\n[integration]\ndensity_scaling = 100.0'
+
+# expect_error NAME PATTERN CHECKPATH ARGS...: exit 1, one stderr line matching PATTERN, no
+# "internal error", and CHECKPATH absent afterwards ("-" to skip that check).
+expect_error() {
+  local name=$1 pattern=$2 absent=$3; shift 3
+  "$bin" "$@" >"$work/stdout" 2>"$work/stderr"; local rc=$?
+  local lines; lines=$(grep -vc '^lsgrain: warning' "$work/stderr")
+  if [ $rc -ne 1 ]; then bad "$name: exit $rc: $(cat "$work/stderr")"; return; fi
+  if [ "$lines" -ne 1 ]; then bad "$name: $lines error lines: $(cat "$work/stderr")"; return; fi
+  if ! grep -qE "$pattern" "$work/stderr"; then bad "$name: message '$(cat "$work/stderr")' lacks /$pattern/"; return; fi
+  if [ "$absent" != - ] && [ -e "$absent" ]; then bad "$name: left $absent: $(ls -A "$absent")"; rm -rf "$absent"; return; fi
+  ok "$name ($(head -c 160 "$work/stderr"))"
+}
+
+W=$work
+config good "$tail_cfg"
+# The run folder: a file, under a file, in a read-only folder.
+echo keep > "$W/afile"
+expect_error "out is a file"       "afile: exists and is not a folder"                 - triaxial "$W/good.toml" --out "$W/afile"
+[ "$(cat "$W/afile")" = keep ] && ok "out file unchanged" || bad "out file changed"
+expect_error "out under a file"    "afile/run: cannot create the run folder: .*afile is not a folder" - triaxial "$W/good.toml" --out "$W/afile/run"
+mkdir -p "$W/ro"; chmod 555 "$W/ro"
+if [ "$(id -u)" -ne 0 ]; then
+  expect_error "out read-only"     "ro/run: cannot create the run folder in .*ro: Permission denied" "$W/ro/run" triaxial "$W/good.toml" --out "$W/ro/run"
+else
+  echo "skip out read-only (root writes anywhere)"
+fi
+# The config: a folder, bad counts, a scale below OpenVDB's voxel limit.
+expect_error "config is a folder"  "$W/shapes: is a directory, not a TOML config"      "$W/run" triaxial "$W/shapes" --out "$W/run"
+config count0 "count = 0";         expect_error "count 0"   "count0.toml: shapes.count: must lie in \\[1, 1000000\\], got 0" "$W/run" triaxial "$W/count0.toml" --out "$W/run"
+config count1e7 "count = 1e7";     expect_error "count 1e7" "count1e7.toml: shapes.count: must be an integer" "$W/run" triaxial "$W/count1e7.toml" --out "$W/run"
+printf '[shapes]\nfiles = ["shapes/ballast_000.stl"]\ncopies = 2000000\n' > "$W/copies.toml"
+expect_error "copies"              "copies.toml: shapes.copies: must lie in \\[1, 1000000\\]" "$W/run" triaxial "$W/copies.toml" --out "$W/run"
+config scale "scale = 1e-6";       expect_error "scale 1e-6" "ballast_000.stl: shapes.scale = 1e-06 gives voxels of .* m, outside" "$W/run" triaxial "$W/scale.toml" --out "$W/run"
+# Set-up checks after the shapes, before the folder: the time step's stability, the memory estimate.
+config unstable "$tail_cfg\ntime_step_factor = 1.9"
+expect_error "stability"           "unstable.toml: simulation: time step .* is above the stability limit .*integration.time_step_factor, now 1.9" "$W/run" triaxial "$W/unstable.toml" --out "$W/run"
+config huge "count = 1000000\n$tail_cfg"
+expect_error "memory"              "huge.toml: 1000000 bodies need ~.* only .* of memory is available" "$W/run" triaxial "$W/huge.toml" --out "$W/run"
+
+# Resume: make a checkpoint (Ctrl-C writes one), then a changed friction and flipped bytes are refused.
+"$bin" triaxial "$W/good.toml" --out "$W/run" >/dev/null 2>"$W/stderr" &
+pid=$!
+for _ in $(seq 60); do [ -s "$W/run/summary.json" ] && break; sleep 0.5; done  # set-up done: stepping
+sleep 1; kill -INT $pid; wait $pid; rc=$?
+if [ $rc -ne 130 ] || [ ! -s "$W/run/checkpoint.bin" ]; then bad "checkpoint by Ctrl-C: exit $rc, $(cat "$W/stderr")"; else ok "checkpoint by Ctrl-C"; fi
+sums() { (cd "$W/run" && find . -type f | sort | xargs md5sum); }
+before=$(sums)
+sed 's/^restitution = 0.5$/restitution = 0.5\nfriction = 0.9/' "$W/good.toml" > "$W/friction.toml"
+expect_error "resume changed friction" "friction.toml: differs from the run in .*run/checkpoint.bin on contact.friction 0.9 \\(the run has 0.5\\)" - \
+  triaxial "$W/friction.toml" --out "$W/run" --resume
+cp "$W/run/checkpoint.bin" "$W/good.bin"
+for at in 40 1000 -200; do
+  "$py" - "$W/run/checkpoint.bin" "$at" <<'PY'
+import sys
+p, at = sys.argv[1], int(sys.argv[2])
+d = bytearray(open(p, "rb").read()); at = at % len(d)
+for k in range(at, min(at + 64, len(d))): d[k] ^= 0x5A
+open(p, "wb").write(d)
+PY
+  expect_error "resume flipped at $at" "run/checkpoint.bin: corrupt" - triaxial "$W/good.toml" --out "$W/run" --resume
+  cp "$W/good.bin" "$W/run/checkpoint.bin"
+done
+[ "$before" = "$(sums)" ] && ok "refused resumes changed nothing" || bad "refused resumes changed the run folder"
+# A changed output cadence is free: the resume starts (stopped again by Ctrl-C).
+sed 's/^every = 100$/every = 200/' "$W/good.toml" > "$W/cadence.toml"
+"$bin" triaxial "$W/cadence.toml" --out "$W/run" --resume >/dev/null 2>"$W/stderr" &
+pid=$!; sleep 3; kill -INT $pid; wait $pid; rc=$?
+if [ $rc -eq 130 ] && grep -q "interrupted at step" "$W/stderr"; then ok "resume with a changed output cadence"; else bad "resume cadence: exit $rc, $(cat "$W/stderr")"; fi
+
+chmod 755 "$W/ro"
+echo "errors_triaxial: $pass passed, $fail failed"
+[ $fail -eq 0 ]
