@@ -104,6 +104,27 @@ TEST_CASE("triaxial set-up: every failing check runs before the run folder exist
     CHECK(m.find((d / "taken" / "contacts").string()) != std::string::npos);
     CHECK_FALSE(fs::exists(d / "taken" / "timeseries.csv"));
 
+    // std::bad_alloc and filesystem errors in the set-up and the run come as one-line Errors naming what
+    // and where (here thrown by the callbacks, as the allocation or the writer would).
+    TriaxialSetup oom;
+    oom.placing = [](std::size_t, std::size_t) { throw std::bad_alloc(); };
+    refused(c, run + ": out of memory while placing 8 bodies", oom);
+    TriaxialSetup fsErr;
+    fsErr.estimate = [&](const TriaxialEstimate&) {
+        throw fs::filesystem_error("write", fs::path(run) / "x", std::make_error_code(std::errc::no_space_on_device));
+    };
+    refused(c, run + "/x: No space left on device", fsErr);
+    {
+        TriaxialRun r(c, run, false);
+        const std::string w = message([&] {
+            r.run([&](const TriaxialStatus&) { throw fs::filesystem_error("append", fs::path(run) / "timeseries.csv", std::make_error_code(std::errc::io_error)); });
+        });
+        CHECK(w == run + "/timeseries.csv: Input/output error");
+        const std::string o = message([&] { r.run([](const TriaxialStatus&) { throw std::bad_alloc(); }); });
+        CHECK(o.find(run + ": out of memory at step ") == 0);
+    }
+    fs::remove_all(run);
+
     // The estimate and the placement progress reach the caller; the run then starts.
     TriaxialSetup seen;
     TriaxialEstimate est;
