@@ -45,6 +45,11 @@ if [ "$(id -u)" -ne 0 ]; then
 else
   echo "skip out read-only (root writes anywhere)"
 fi
+# A folder the kernel refuses even to root (mkdir in /proc): the error comes when writing, after the
+# set-up's checks, and is still one line naming the path, exit 1 (was "internal error", exit 2).
+if [ -d /proc/self ]; then
+  expect_error "out in /proc"      "/proc/lsgrain_errors_triaxial/contacts: cannot create" - triaxial "$W/good.toml" --out /proc/lsgrain_errors_triaxial
+fi
 # The config: a folder, bad counts, a scale below OpenVDB's voxel limit.
 expect_error "config is a folder"  "$W/shapes: is a directory, not a TOML config"      "$W/run" triaxial "$W/shapes" --out "$W/run"
 config count0 "count = 0";         expect_error "count 0"   "count0.toml: shapes.count: must lie in \\[1, 1000000\\], got 0" "$W/run" triaxial "$W/count0.toml" --out "$W/run"
