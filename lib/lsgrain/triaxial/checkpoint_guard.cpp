@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <streambuf>
 #include <vector>
@@ -91,6 +92,16 @@ std::string differences(const std::string& now, const std::string& run)
     for (std::size_t i = 0; i < diff.size() && i < 3; ++i) s += (i ? ", " : "") + diff[i];
     if (diff.size() > 3) s += " and " + std::to_string(diff.size() - 3) + " more";
     return s.empty() ? "the config block" : s;
+}
+
+constexpr long kNoStep = std::numeric_limits<long>::max();
+
+/// A step number, kNoStep for anything else (a hand-edited row is dropped, a foreign file kept).
+long stepOf(const std::string& s)
+{
+    char* end = nullptr;
+    const long v = std::strtol(s.c_str(), &end, 10);
+    return !s.empty() && end && *end == 0 ? v : kNoStep;
 }
 
 }  // namespace
@@ -203,7 +214,7 @@ void trimRunAfterCheckpoint(const std::string& dir, long steps)
         else if (std::string(name) == "/micro.csv") kept << microCsvHeader();  // a run from before micro.csv existed
         while (std::getline(in, line)) {
             const auto a = line.find(','), b = line.find(',', a + 1);
-            if (a != std::string::npos && b != std::string::npos && std::stol(line.substr(a + 1, b - a - 1)) <= steps) kept << line << "\n";
+            if (a != std::string::npos && b != std::string::npos && stepOf(line.substr(a + 1, b - a - 1)) <= steps) kept << line << "\n";
         }
         AtomicFile out(dir + name);
         writeText(out.tempPath(), kept.str());
@@ -212,7 +223,8 @@ void trimRunAfterCheckpoint(const std::string& dir, long steps)
     if (std::filesystem::is_directory(dir + "/contacts"))
         for (const auto& e : std::filesystem::directory_iterator(dir + "/contacts")) {
             const std::string stem = e.path().stem().string();
-            if (stem.rfind("contacts_", 0) == 0 && stem.size() > 9 && std::stol(stem.substr(9)) > steps) std::filesystem::remove(e.path());
+            if (stem.rfind("contacts_", 0) == 0 && stem.size() > 9 && stepOf(stem.substr(9)) > steps && stepOf(stem.substr(9)) != kNoStep)
+                std::filesystem::remove(e.path());
         }
 }
 
