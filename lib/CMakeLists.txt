@@ -37,6 +37,9 @@ add_library(lsgrain
   lsgrain/study/shape_study.cpp
   lsgrain/study/study_outputs.cpp
   lsgrain/study/grading.cpp
+  lsgrain/study/triaxial_study_config.cpp
+  lsgrain/study/triaxial_study.cpp
+  lsgrain/study/level_table.cpp
   lsgrain/dem/shape.cpp
   lsgrain/dem/rigid_body.cpp
   lsgrain/dem/broad_phase.cpp

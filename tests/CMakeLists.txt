@@ -28,6 +28,7 @@ add_executable(lsgrain_tests
   test_triaxial_errors.cpp
   test_micro.cpp
   test_reliability.cpp
+  test_triaxial_study.cpp
   dem_support.cpp
 )
 target_link_libraries(lsgrain_tests PRIVATE lsgrain::lsgrain Catch2::Catch2)

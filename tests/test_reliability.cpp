@@ -126,6 +126,10 @@ TEST_CASE("a staging folder leaves nothing unless committed, and merges folders"
         REQUIRE(entries(dir) == 1);  // only the hidden staging folder
     }
     REQUIRE(entries(dir) == 0);
+    {
+        lsgrain::StagingFolder s((dir / "new" / "deeper").string());  // a folder it creates is removed again
+    }
+    REQUIRE(!fs::exists(dir / "new"));
     fs::create_directories(dir / "meshes");
     std::ofstream(dir / "meshes" / "old.ply") << "old";
     {

@@ -13,6 +13,7 @@ add_executable(lsgrain_cli
   cmd_abrade.cpp
   cmd_asperity.cpp
   cmd_study.cpp
+  cmd_study_triaxial.cpp
   cmd_triaxial.cpp
   cmd_analyze.cpp
 )

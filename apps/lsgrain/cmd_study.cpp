@@ -52,6 +52,7 @@ void addStudyCommand(CLI::App& app)
 {
     auto* study = app.add_subcommand("study", "studies over many particles");
     study->require_subcommand(1);
+    addStudyTriaxialCommand(*study);
     auto* cmd = study->add_subcommand("shapes", "shape evolution under abrasion: indices and asperity radii per level, tables for the figures");
     struct Args {
         std::vector<std::string> inputs;

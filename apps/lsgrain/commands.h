@@ -12,6 +12,7 @@ void addBenchCommand(CLI::App& app);
 void addAbradeCommand(CLI::App& app);
 void addAsperityCommand(CLI::App& app);
 void addStudyCommand(CLI::App& app);
+void addStudyTriaxialCommand(CLI::App& study);  ///< study triaxial (cmd_study_triaxial.cpp)
 void addAsperityBench(CLI::App& bench);  ///< bench asperity (cmd_bench_asperity.cpp)
 void addDemBench(CLI::App& bench);       ///< bench dem (cmd_bench_dem.cpp)
 void addTriaxialCommand(CLI::App& app);

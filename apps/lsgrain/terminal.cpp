@@ -41,7 +41,7 @@ Progress::Progress(std::string what, std::size_t total)
 
 Progress::~Progress()
 {
-    if (tty_ && done_ > 0) std::fprintf(stderr, "\n");
+    if (tty_ && (done_ > 0 || lastShow_ > 0.0)) std::fprintf(stderr, "\n");  // errors and summaries start on their own line
 }
 
 void Progress::step(const std::string& item)

@@ -146,6 +146,7 @@ cmp -s "$good" "$work/in.stl" && ok "input left intact" || bad "input overwritte
 expect_error "shape bad --json"      "nodir/x.json: folder .* does not exist" shape "$good" --csv "$work/out/x.csv" --json "$work/nodir/x.json"
 # --out that is a file: one line naming it, exit 1 (was "internal error", exit 2).
 : > "$work/afile"
+expect_error "abrade new --out removed" "open.stl: mesh is open" abrade "$B/open.stl" --out "$work/out/new/deeper"
 expect_error "abrade --out FILE"     "afile: exists and is not a folder" abrade "$good" --out "$work/afile"
 expect_error "study --out FILE"      "afile: exists and is not a folder" study shapes "$good" --out "$work/afile"
 # A directory given as a mesh, a mesh too small for APSS: the file is named.

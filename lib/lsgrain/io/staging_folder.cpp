@@ -32,6 +32,9 @@ void checkOutputFile(const std::string& path)
 
 StagingFolder::StagingFolder(const std::string& dir) : dir_(dir)
 {
+    std::error_code e;
+    for (fs::path p = fs::absolute(dir, e).lexically_normal(); !p.empty() && !fs::exists(p, e) && p != p.parent_path(); p = p.parent_path())
+        created_.push_back(p.string());  // innermost first
     makeOutputFolder(dir);
     static std::atomic<int> counter{0};
     path_ = (fs::path(dir) / (".lsgrain-staging-" + std::to_string(::getpid()) + "-" + std::to_string(counter++))).string();
@@ -43,7 +46,9 @@ StagingFolder::StagingFolder(const std::string& dir) : dir_(dir)
 StagingFolder::~StagingFolder()
 {
     std::error_code ec;
-    if (!committed_) fs::remove_all(path_, ec);
+    if (committed_) return;
+    fs::remove_all(path_, ec);
+    for (const auto& p : created_) fs::remove(p, ec);  // only if still empty: folders we made are gone too
 }
 
 std::string StagingFolder::file(const std::string& name) const { return (fs::path(path_) / name).string(); }

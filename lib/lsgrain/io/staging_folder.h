@@ -1,10 +1,11 @@
 // StagingFolder: a hidden folder inside `dir` where a batch writes its files; commit() renames
 // every entry into `dir`, and the destructor removes whatever was not committed, so an error or an
-// interrupt leaves no output at all (the batch rule of docs/cli.md).
+// interrupt leaves no output at all (the batch rule of docs/cli.md), not even `dir` when it made it.
 // Errors (lsgrain::Error, one line naming the path): `dir` exists but is not a folder, cannot be
 // created, or is not writable; a rename fails.
 #pragma once
 #include <string>
+#include <vector>
 
 namespace lsgrain {
 
@@ -31,6 +32,7 @@ public:
 private:
     std::string dir_, path_;
     bool committed_ = false;
+    std::vector<std::string> created_;  ///< folders made for `dir`, innermost first: removed again (when empty) unless committed
 };
 
 }  // namespace lsgrain

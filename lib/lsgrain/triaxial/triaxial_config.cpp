@@ -60,7 +60,7 @@ struct Reader {
     }
 };
 
-TriaxialConfig readConfig(const std::string& path)
+TriaxialConfig readConfig(const std::string& path, const std::vector<std::string>& extraTables)
 {
     std::error_code ec;
     // toml++ reads a folder as an empty table ("shapes.files ... required"): name it (issue 19).
@@ -76,7 +76,9 @@ TriaxialConfig readConfig(const std::string& path)
     const Reader r{path};
     TriaxialConfig c;
     c.path = path;
-    r.onlyKeys(root, "", {"shapes", "contact", "specimen", "isotropic", "shear", "servo", "integration", "output"});
+    std::set<std::string> tables{"shapes", "contact", "specimen", "isotropic", "shear", "servo", "integration", "output"};
+    tables.insert(extraTables.begin(), extraTables.end());
+    r.onlyKeys(root, "", tables);
     const auto dir = std::filesystem::path(path).parent_path();
     {
         const auto& t = r.table(root, "shapes");
@@ -178,10 +180,10 @@ TriaxialConfig readConfig(const std::string& path)
 
 }  // namespace
 
-TriaxialConfig readTriaxialConfig(const std::string& path)
+TriaxialConfig readTriaxialConfig(const std::string& path, const std::vector<std::string>& extraTables)
 {
     try {
-        return readConfig(path);
+        return readConfig(path, extraTables);
     } catch (const std::filesystem::filesystem_error& e) {  // e.g. an unreadable folder in shapes.files (issue 19)
         throw Error(path + ": " + (e.path1().empty() ? std::string() : e.path1().string() + ": ") + e.code().message());
     }

@@ -56,6 +56,7 @@ struct TriaxialConfig {
 };
 
 /// Throws lsgrain::Error "FILE: key: problem" for a missing file, a folder, bad TOML, an unknown key or a bad value.
-TriaxialConfig readTriaxialConfig(const std::string& path);
+/// `extraTables`: top-level tables a caller parses itself (the study's [study]), not refused as unknown.
+TriaxialConfig readTriaxialConfig(const std::string& path, const std::vector<std::string>& extraTables = {});
 
 }  // namespace lsgrain

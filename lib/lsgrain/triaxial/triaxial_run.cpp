@@ -38,7 +38,8 @@ std::string fsMessage(const std::filesystem::filesystem_error& e, const std::str
 
 const char* kHeader =
     "time_s,step,stage,eps1,eps_v,void_ratio,p_Pa,q_Pa,q_over_p,phi_mob_deg,coordination,sxx_wall_Pa,syy_wall_Pa,szz_wall_Pa,"
-    "kinetic_J,inertial_number,p_bodies_Pa,q_bodies_Pa,void_ratio_core,inertial_number_current\n";
+    "kinetic_J,inertial_number,p_bodies_Pa,q_bodies_Pa,void_ratio_core,inertial_number_current,box_x_m,box_y_m,box_z_m,"
+    "mean_overlap_m\n";
 
 }  // namespace
 
@@ -96,7 +97,10 @@ struct TriaxialRun::Impl {
         const double eps1 = st.H0 > 0 ? (st.H0 - L.z()) / st.H0 : 0, epsV = st.V0 > 0 ? std::log(st.V0 / L.prod()) : 0;
         const double e = L.prod() / solidVolume - 1, core = coreSolid(), eCore = core > 0 ? 1 / core - 1 : std::nan("");  // nan: no core
         int pp = 0;
-        for (const auto& r : sim->contacts()) pp += r.b >= 0;
+        double overlap = 0;  // mean deepest-node overlap of the body contacts (rigidity: < 1e-3 D50)
+        for (const auto& r : sim->contacts())
+            if (r.b >= 0) ++pp, overlap += r.overlap;
+        overlap = pp > 0 ? overlap / pp : 0;
         // I from the configured rate (relative to H0), and from the rate relative to the current
         // height, eps1_dot H0 / H (docs/triaxial.md "Rate and density scaling").
         const double I = st.stage == 1 ? inertialNumber(p) : 0, Icur = st.stage == 1 && L.z() > 0 ? I * st.H0 / L.z() : 0;
@@ -112,10 +116,11 @@ struct TriaxialRun::Impl {
                 if (core > 0) st.critECore += eCore, ++st.critNCore;
             }
         }
-        char line[512];
-        std::snprintf(line, sizeof line, "%.9g,%ld,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.4g,%.6g,%.6g,%.6g,%.4g,%.3g,%.6g,%.6g,%.6g,%.3g\n", sim->time(), sim->steps(),
-                      st.stage, eps1, epsV, e, p, q, p > 0 ? q / p : 0, phi, 2.0 * pp / double(sim->bodies().size()), sim->walls()[1].stress(),
-                      sim->walls()[3].stress(), sim->walls()[5].stress(), sim->kineticEnergy(), I, pb, qb, eCore, Icur);
+        char line[640];
+        std::snprintf(line, sizeof line, "%.9g,%ld,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.4g,%.6g,%.6g,%.6g,%.4g,%.3g,%.6g,%.6g,%.6g,%.3g,%.6g,%.6g,%.6g,%.4g\n",
+                      sim->time(), sim->steps(), st.stage, eps1, epsV, e, p, q, p > 0 ? q / p : 0, phi, 2.0 * pp / double(sim->bodies().size()),
+                      sim->walls()[1].stress(), sim->walls()[3].stress(), sim->walls()[5].stress(), sim->kineticEnergy(), I, pb, qb, eCore,
+                      Icur, L.x(), L.y(), L.z(), overlap);
         append("timeseries.csv", line);
         const ContactSnapshot snap = contactSnapshot(*sim, L, st.stage, eps1);
         append("micro.csv", microCsvRow(snap, microMeasures(snap)));

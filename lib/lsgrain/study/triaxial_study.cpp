@@ -1,0 +1,162 @@
+#include "lsgrain/study/triaxial_study.h"
+
+#include "lsgrain/abrasion/abrade_files.h"
+#include "lsgrain/io/staging_folder.h"
+#include "lsgrain/io/text_file.h"
+#include "lsgrain/io/vdb_file.h"
+#include "lsgrain/micro/analyze_run.h"
+#include "lsgrain/triaxial/triaxial_run.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace lsgrain {
+namespace {
+
+/// Sorted .vdb files of an abrasion folder; each must hold every level's grid.
+std::vector<std::string> abradedShapes(const std::string& dir, const std::vector<double>& levels)
+{
+    std::vector<std::string> vdbs;
+    for (const auto& e : fs::directory_iterator(dir))
+        if (e.is_regular_file() && e.path().extension() == ".vdb") vdbs.push_back(e.path().string());
+    if (vdbs.empty()) throw Error(dir + ": abrasion folder holds no .vdb file");
+    std::sort(vdbs.begin(), vdbs.end());
+    for (const auto& f : vdbs) {
+        std::vector<std::string> names;
+        for (const auto& g : readLevelSets(f)) names.push_back(g->getName());
+        for (double l : levels)
+            if (std::find(names.begin(), names.end(), levelName(l)) == names.end())
+                throw Error(f + ": has no grid " + levelName(l) + " (the abrasion folder lacks level " + num(l) + " %)");
+    }
+    return vdbs;
+}
+
+/// Mesh files of the [shapes] set (the config has expanded folders already).
+std::vector<std::string> freshShapes(const TriaxialConfig& c)
+{
+    for (const auto& f : c.files)
+        if (!fs::is_regular_file(f)) throw Error(f + ": cannot read shape file");
+    return c.files;
+}
+
+bool levelFinished(const std::string& runDir)
+{
+    std::ifstream f(runDir + "/summary.json");
+    if (!f || !fs::exists(runDir + "/analysis/summary.json")) return false;
+    try {
+        return nlohmann::json::parse(f).value("stage", "") == "done";
+    } catch (const std::exception&) {
+        return false;
+    }
+}
+
+nlohmann::json settingsJson(const TriaxialStudyConfig& c, const std::string& abrasionDir)
+{
+    return {{"config", c.triaxial.path}, {"levels_pct", c.levelsPct}, {"abrasion_folder", abrasionDir},
+            {"abrasion_reused", !c.abrasionDir.empty()}, {"firey", {{"cfl", c.flow.cfl}, {"redistance_every", c.flow.redistanceEvery}}},
+            {"critical_state", "mean over eps1 >= 0.4"}};
+}
+
+}  // namespace
+
+TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& c, const std::string& dir, bool resume, const Callbacks& cb,
+                                     const std::function<void(const TriaxialStudyProgress&)>& progress)
+{
+    validateStudyLevels(c.levelsPct);
+    std::error_code ec;
+    if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw Error(dir + ": exists and is not a folder");
+    const std::string settingsPath = dir + "/study.json";
+    const bool started = fs::exists(settingsPath, ec);
+    if (started && !resume) throw Error(dir + ": holds a study already (use --resume, or another folder)");
+    if (!started && resume) throw Error(dir + ": no study to resume");
+    std::vector<double> abraded;
+    for (double l : c.levelsPct)
+        if (l > 0) abraded.push_back(l);
+    const std::string abrasionDir = c.abrasionDir.empty() ? dir + "/abrasion" : c.abrasionDir;
+    const nlohmann::json settings = settingsJson(c, abrasionDir);
+    if (started) {  // the study's own settings must match; each level's checkpoint checks its protocol
+        nlohmann::json old;
+        try {
+            old = nlohmann::json::parse(std::ifstream(settingsPath));
+        } catch (const std::exception&) {
+            throw Error(settingsPath + ": not valid JSON");
+        }
+        for (const char* k : {"levels_pct", "abrasion_folder", "firey"})
+            if (old[k] != settings[k]) throw Error(c.triaxial.path + ": study." + k + " differs from the stopped study's (" + settingsPath + "): resume refused");
+    }
+    if (c.abrasionDir.empty() && abraded.empty())
+        throw Error(c.triaxial.path + ": study.levels: give at least one level above 0 % (or reuse an abrasion folder)");
+    std::vector<std::string> inputs;
+    if (!c.abrasionDir.empty()) abradedShapes(c.abrasionDir, c.levelsPct);  // checked before anything is written
+    else if (!started || !fs::exists(abrasionDir + "/abrasion.csv", ec)) inputs = freshShapes(c.triaxial);
+
+    const bool madeDir = !fs::exists(dir, ec);
+    const auto t0 = std::chrono::steady_clock::now();
+    auto report = [&](int i, const std::string& stage, double eps1, double levelFraction) {
+        if (!progress) return;
+        TriaxialStudyProgress p{i, int(c.levelsPct.size()), c.levelsPct[std::size_t(i)], stage, eps1, -1};
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double done = double(i) + levelFraction;
+        if (done > 0.02) p.remainingSeconds = elapsed / done * (double(c.levelsPct.size()) - done);
+        progress(p);
+    };
+    try {
+        if (!inputs.empty()) {  // abrade the fresh set once
+            AbradeFilesOptions ao;
+            ao.abrasion.levelsPct = abraded;
+            ao.abrasion.flow = c.flow;
+            ao.particle.resolution = c.triaxial.resolution;
+            ao.particle.density = c.triaxial.density;
+            ao.load.units = parseLengthUnit(c.triaxial.units);
+            report(0, "abrasion", 0, 0);
+            abradeFiles(inputs, abrasionDir, ao, cb);
+        }
+        if (!started) writeTextFile(settingsPath, settings.dump(1) + "\n");
+    } catch (...) {
+        if (madeDir) fs::remove_all(dir, ec);  // nothing of a study that never started
+        throw;
+    }
+    const std::vector<std::string> shapes = abradedShapes(abrasionDir, c.levelsPct);
+
+    TriaxialStudyResult result;
+    result.dir = dir;
+    for (std::size_t i = 0; i < c.levelsPct.size(); ++i) {
+        const double level = c.levelsPct[i];
+        const std::string runDir = dir + "/" + levelName(level);
+        if (!levelFinished(runDir)) {
+            TriaxialConfig tc = c.triaxial;
+            tc.files = shapes;
+            tc.grid = levelName(level);
+            const bool hasCheckpoint = fs::exists(runDir + "/checkpoint.bin", ec);
+            if (!hasCheckpoint) fs::remove_all(runDir, ec);  // a level stopped before its first checkpoint starts again
+            TriaxialSetup setup;
+            setup.warn = [&](const std::string& w) { warn(cb.warn, levelName(level) + ": " + w); };
+            TriaxialRun run(tc, runDir, hasCheckpoint, setup);
+            const bool done = run.run(
+                [&](const TriaxialStatus& s) {
+                    const double f = s.stage == 0 ? 0.1 * std::min(1.0, double(s.steps) / double(tc.maxCompressionSteps))
+                                                  : 0.1 + 0.9 * std::min(1.0, s.axialStrain / tc.axialStrain);
+                    report(int(i), s.stage == 0 ? "compression" : "shear", s.axialStrain, f);
+                },
+                cb.stop);
+            if (!done) throw Interrupted("interrupted in level " + levelName(level) + ": checkpoint written, continue with --resume");
+            report(int(i), "analysis", tc.axialStrain, 1.0);
+            analyzeRun(runDir);
+        }
+        cb.done(levelName(level));
+    }
+    for (double level : c.levelsPct) {
+        const ShapeSetStats st = shapeSetStats(shapes, levelName(level), c.triaxial.density);
+        result.rows.push_back(levelRow(level, st, c.triaxial.scale, dir + "/" + levelName(level)));
+    }
+    writeTextFile(dir + "/levels.csv", tableCsv(result.rows));
+    writeTextFile(dir + "/levels.json", tableJson(result.rows));
+    return result;
+}
+
+}  // namespace lsgrain

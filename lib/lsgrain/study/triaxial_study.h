@@ -1,0 +1,38 @@
+// runTriaxialStudy: the paper's study as one call (section 5; issue 15). The fresh shape set is
+// abraded once to every level (abradeFiles, into DIR/abrasion; or an `lsgrain abrade` folder is
+// reused), then each level runs the same triaxial test (same seed, count and protocol, the shapes
+// being that level's grids) in its own run folder DIR/A20.0/ and is analysed (analyzeRun), and
+// the levels are joined in DIR/levels.csv and levels.json (level_table.h). DIR/study.json holds
+// the settings. Levels run one after another, each on every thread (docs/study_triaxial.md).
+// Resume: finished levels are kept, a level with a checkpoint resumes bit-identically, the
+// abrasion is not redone. Every check of the config, the shape folder or the reused abrasion
+// folder runs before anything is written. A stop (callbacks.stop) writes the running level's
+// checkpoint and throws Interrupted.
+#pragma once
+#include "lsgrain/progress.h"
+#include "lsgrain/study/level_table.h"
+#include "lsgrain/study/triaxial_study_config.h"
+
+#include <string>
+#include <vector>
+
+namespace lsgrain {
+
+struct TriaxialStudyProgress {
+    int level = 0, levels = 0;       ///< index of the running level, and how many
+    double levelPct = 0;             ///< A_l of the running level, %
+    std::string stage;               ///< "abrasion", "compression", "shear", "analysis"
+    double axialStrain = 0;          ///< eps1 of the running level
+    double remainingSeconds = -1;    ///< the whole study, wall clock; -1 unknown
+};
+
+struct TriaxialStudyResult {
+    std::vector<TableRow> rows;      ///< levels.csv
+    std::string dir;
+};
+
+TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& config, const std::string& dir, bool resume,
+                                     const Callbacks& callbacks = {},
+                                     const std::function<void(const TriaxialStudyProgress&)>& progress = {});
+
+}  // namespace lsgrain

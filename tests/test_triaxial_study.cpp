@@ -1,0 +1,152 @@
+// The paper's study as one call (study/triaxial_study.h; issue 15): a two-level study on a tiny
+// set runs end to end; its table equals each level's own summaries; a study stopped in its second
+// level and resumed gives the uninterrupted study's table; bad configs write nothing.
+#include "lsgrain/abrasion/abrade_files.h"
+#include "lsgrain/generate/ballast_generator.h"
+#include "lsgrain/mesh/save_mesh.h"
+#include "lsgrain/study/triaxial_study.h"
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+using namespace lsgrain;
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+
+namespace {
+
+fs::path scratch(const std::string& name)
+{
+    const fs::path d = fs::temp_directory_path() / ("lsgrain-test-study-" + name);
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
+
+std::string readAll(const fs::path& p)
+{
+    std::ifstream f(p, std::ios::binary);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+}
+
+/// Two generated shapes x 4 copies, 300 nodes, a fast shear to eps1 0.45: ~1 s a level.
+fs::path tinyConfig(const fs::path& d, const std::string& study)
+{
+    fs::create_directories(d / "shapes");
+    BallastOptions g;
+    g.count = 2, g.seed = 5;
+    int k = 0;
+    for (const auto& p : generateBallast(g)) saveMesh(p.mesh, (d / "shapes" / ("b" + std::to_string(k++) + ".stl")).string());
+    std::ofstream f(d / "study.toml");
+    f << "[shapes]\nfiles = [\"shapes\"]\ncopies = 4\nnodes = 300\nresolution = 20\n"
+         "[contact]\nmode = \"deepest\"\nkn = 4e6\nks = 4e6\nrestitution = 0.5\nfriction = 0.5\n"
+         "[specimen]\nsolid_fraction = 0.04\nseed = 1\n"
+         "[isotropic]\nstress = 1e5\ntolerance = 0.02\nkinetic_ratio = 1e-8\nmax_steps = 400000\n"
+         "[shear]\nstrain_rate = 0.2\naxial_strain = 0.45\n[servo]\nalpha = 0.05\nmax_speed = 0.2\n"
+         "[integration]\ntime_step_factor = 0.2\nlocal_damping = 0.3\ndensity_scaling = 100.0\n"
+         "[output]\nevery = 500\ncheckpoint_every = 2000\ncontacts_every = 2000\n"
+      << study;
+    return d / "study.toml";
+}
+
+std::size_t entries(const fs::path& dir)
+{
+    return fs::exists(dir) ? std::size_t(std::distance(fs::directory_iterator(dir), fs::directory_iterator())) : 0;
+}
+
+}  // namespace
+
+TEST_CASE("study: two levels end to end; the table is each level's own summaries", "[study][triaxial]")
+{
+    const fs::path d = scratch("e2e");
+    const auto cfg = readTriaxialStudyConfig(tinyConfig(d, "[study]\nlevels = [0, 20]\n").string());
+    const auto r = runTriaxialStudy(cfg, (d / "out").string(), false);
+    REQUIRE(r.rows.size() == 2);
+    const auto csv = readAll(d / "out" / "levels.csv");
+    REQUIRE(std::count(csv.begin(), csv.end(), '\n') == 3);
+    const nlohmann::json table = nlohmann::json::parse(readAll(d / "out" / "levels.json"));
+    for (int i = 0; i < 2; ++i) {
+        const std::string level = i == 0 ? "A00.0" : "A20.0";
+        const auto s = nlohmann::json::parse(readAll(d / "out" / level / "summary.json"));
+        const auto a = nlohmann::json::parse(readAll(d / "out" / level / "analysis" / "summary.json"));
+        const auto& row = table[i];
+        // The same numbers, read back from the level's own files (JSON round trip: exact).
+        CHECK(row["level_pct"] == (i == 0 ? 0.0 : 20.0));
+        CHECK(row["particles"] == s["particles"]);
+        CHECK(row["e0"] == s["e0"]);
+        CHECK(row["phi_p_deg"] == s["phi_peak_deg"]);
+        CHECK(row["phi_c_deg"] == s["critical_state"]["phi_c_deg"]);
+        CHECK(row["e_c"] == s["critical_state"]["e_c"]);
+        CHECK(row["q_over_p_c_walls"] == s["critical_state"]["q_over_p_c"]);
+        CHECK(row["q_over_p_c_bodies"] == a["critical_state"]["q_over_p"]);
+        CHECK(row["I_m_c"] == a["critical_state"]["I_m"]);
+        for (const char* k : {"a_c", "a_n", "a_t", "a_cf", "a_s"}) CHECK(row[std::string(k) + "_c"] == a["critical_state"][k]);
+        CHECK(row["w_0_10_c"] == a["critical_state"]["w_0_10"]);
+        CHECK(row["max_inertial_number"] == s["max_inertial_number"]);
+        CHECK(row["shapes"] == 2.0);
+    }
+    // Abraded 20 % (measured to the landing tolerance 0.01 %) and rounder than fresh (section 3.2).
+    CHECK(table[1]["mass_loss_pct"].get<double>() == Approx(20.0).margin(0.011));
+    CHECK(table[1]["alpha_p_mean_deg"].get<double>() < table[0]["alpha_p_mean_deg"].get<double>());
+    // One abrasion for the study: one .vdb per shape holding both levels.
+    CHECK(fs::exists(d / "out" / "abrasion" / "b0.vdb"));
+    CHECK(fs::exists(d / "out" / "abrasion" / "b1.vdb"));
+    // A second start in the same folder is refused; resume of a finished study redoes nothing.
+    REQUIRE_THROWS_WITH(runTriaxialStudy(cfg, (d / "out").string(), false), Contains("holds a study already"));
+    const auto again = runTriaxialStudy(cfg, (d / "out").string(), true);
+    CHECK(readAll(d / "out" / "levels.csv") == csv);
+}
+
+TEST_CASE("study: stopped in the second level and resumed, the table equals an uninterrupted study's", "[study][triaxial]")
+{
+    const fs::path d = scratch("resume");
+    const auto cfg = readTriaxialStudyConfig(tinyConfig(d, "[study]\nlevels = [0, 20]\n").string());
+    runTriaxialStudy(cfg, (d / "whole").string(), false);
+    Callbacks cb;
+    int calls = 0;
+    bool inSecond = false;
+    cb.stop = [&] { return inSecond && ++calls > 30; };  // polled every step: 30 steps into level 2's run
+    auto progress = [&](const TriaxialStudyProgress& p) { inSecond = p.level == 1 && p.stage != "abrasion"; };
+    REQUIRE_THROWS_AS(runTriaxialStudy(cfg, (d / "cut").string(), false, cb, progress), Interrupted);
+    REQUIRE(fs::exists(d / "cut" / "A00.0" / "analysis" / "summary.json"));
+    REQUIRE(!fs::exists(d / "cut" / "levels.csv"));
+    runTriaxialStudy(cfg, (d / "cut").string(), true);
+    CHECK(readAll(d / "cut" / "levels.csv") == readAll(d / "whole" / "levels.csv"));
+    CHECK(readAll(d / "cut" / "A20.0" / "timeseries.csv") == readAll(d / "whole" / "A20.0" / "timeseries.csv"));
+}
+
+TEST_CASE("study: bad configs are one clear error and write nothing", "[study][triaxial]")
+{
+    const fs::path d = scratch("bad");
+    auto refused = [&](const std::string& study, const std::string& message) {
+        const fs::path c = tinyConfig(d, study);
+        INFO(study);
+        REQUIRE_THROWS_WITH(runTriaxialStudy(readTriaxialStudyConfig(c.string()), (d / "out").string(), false), Contains(message));
+        CHECK(entries(d / "out") == 0);
+    };
+    const fs::path c = tinyConfig(d, "[study]\nlevels = [0, 120]\n");
+    REQUIRE_THROWS_WITH(readTriaxialStudyConfig(c.string()), Contains("study.toml: study.levels: abrasion level 120 % is outside [0, 100)"));
+    REQUIRE_THROWS_WITH(readTriaxialStudyConfig(tinyConfig(d, "[study]\nlevels = [0, 5, 5.01]\n").string()), Contains("both named A05.0"));
+    REQUIRE_THROWS_WITH(readTriaxialStudyConfig(tinyConfig(d, "[study]\nlevel = [0, 5]\n").string()), Contains("study.level: unknown key"));
+    REQUIRE_THROWS_WITH(readTriaxialStudyConfig(tinyConfig(d, "[study]\nabrasion = \"nowhere\"\n").string()),
+                        Contains("study.abrasion:") && Contains("nowhere is not a folder"));
+    // An abrasion folder that lacks a level the study asks for.
+    AbradeFilesOptions ao;
+    ao.abrasion.levelsPct = {10};
+    ao.particle.resolution = 20;
+    abradeFiles({(d / "shapes" / "b0.stl").string()}, (d / "ab10").string(), ao);
+    refused("[study]\nlevels = [0, 20]\nabrasion = \"ab10\"\n", "b0.vdb: has no grid A20.0");
+    refused("[study]\nlevels = [0]\n", "give at least one level above 0 %");
+    // A shape file that vanished after the config was read.
+    const auto cfg = readTriaxialStudyConfig(tinyConfig(d, "[study]\nlevels = [0, 20]\n").string());
+    fs::remove(d / "shapes" / "b1.stl");
+    REQUIRE_THROWS_WITH(runTriaxialStudy(cfg, (d / "out").string(), false), Contains("b1.stl: cannot read shape file"));
+    CHECK(!fs::exists(d / "out"));
+    REQUIRE_THROWS_WITH(runTriaxialStudy(cfg, (d / "out").string(), true), Contains("no study to resume"));
+}
