@@ -150,3 +150,20 @@ TEST_CASE("study: bad configs are one clear error and write nothing", "[study][t
     CHECK(!fs::exists(d / "out"));
     REQUIRE_THROWS_WITH(runTriaxialStudy(cfg, (d / "out").string(), true), Contains("no study to resume"));
 }
+
+TEST_CASE("study: the example configs parse with the levels and sizes they state", "[study][triaxial]")
+{
+    const std::string ex = std::string(LSGRAIN_SOURCE_DIR) + "/docs/examples/";
+    const auto small = readTriaxialStudyConfig(ex + "study_small.toml");
+    CHECK(small.levelsPct == std::vector<double>{0, 20, 30});
+    CHECK(small.triaxial.files.size() == 12);
+    CHECK(small.triaxial.copies == 4);
+    const auto big = readTriaxialStudyConfig(ex + "study_1000.toml");
+    CHECK(big.levelsPct == std::vector<double>{0, 2.5, 5, 10, 20, 30});
+    CHECK(big.triaxial.count == 1000);
+    const auto paper = readTriaxialStudyConfig(ex + "study_paper.toml");
+    CHECK(paper.triaxial.count == 15000);
+    CHECK(paper.triaxial.nodes == 2000);
+    CHECK(paper.triaxial.law.mode == LinearLawParams::Mode::node);
+    CHECK(paper.levelsPct.size() == 6);
+}
