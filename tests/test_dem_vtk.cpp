@@ -138,3 +138,53 @@ TEST_CASE("VTK snapshots: bodies in world space, contacts as lines with forces, 
     }
     std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("VTK snapshots: the six walls of a box are drawn as its faces, spanning the box", "[dem]")
+{
+    // Was: each wall a square of its face's area, centred on the bodies, so side walls stuck out of
+    // the platens of a flat box and did not meet (issue 18). Box 0.257 x 0.234 x 0.068 m, as at the
+    // end of the small example's shear.
+    const double R = 0.01;
+    const auto s = test::shapeOf(*test::sphereGrid(R), 300);
+    SimulationOptions o;
+    o.dt = 1e-6;
+    Simulation sim({s}, std::make_shared<LinearContactLaw>(LinearLawParams{}), o);
+    Body a;
+    a.x = Eigen::Vector3d(0.1, 0.1, 0.03);
+    sim.addBody(a);
+    const Eigen::Vector3d lo(0, 0, 0), hi(0.257, 0.234, 0.068);
+    for (int k = 0; k < 6; ++k) {
+        Wall w;
+        const int axis = k / 2;
+        w.normal = Eigen::Vector3d::Unit(axis) * (k % 2 == 0 ? 1.0 : -1.0);
+        w.point = k % 2 == 0 ? lo : hi;
+        w.area = (hi - lo)[(axis + 1) % 3] * (hi - lo)[(axis + 2) % 3];
+        sim.addWall(w);
+    }
+    const auto dir = std::filesystem::temp_directory_path() / "lsgrain-test-vtk-box";
+    std::filesystem::remove_all(dir);
+    VtkSnapshots out(dir.string(), sim.shapes());
+    out.write(sim);
+    const Vtp walls = readVtp((dir / "walls_000000.vtp").string());
+    REQUIRE(walls.polys == 6);
+    const auto& P = walls.arrays.at("points");
+    REQUIRE(P.size() == 6 * 4 * 3);
+    for (int w = 0; w < 6; ++w) {
+        const int axis = w / 2;
+        for (int v = 0; v < 4; ++v)
+            for (int c = 0; c < 3; ++c) {
+                const double x = P[std::size_t(12 * w + 3 * v + c)];
+                // Float32 in the file: 1e-7 relative of 0.26 m.
+                if (c == axis) CHECK(x == Approx(w % 2 == 0 ? lo[c] : hi[c]).margin(1e-7));
+                else CHECK((std::abs(x - lo[c]) < 1e-7 || std::abs(x - hi[c]) < 1e-7));
+            }
+    }
+    // The bounds of all wall corners are the box.
+    for (int c = 0; c < 3; ++c) {
+        double mn = 1e9, mx = -1e9;
+        for (std::size_t k = std::size_t(c); k < P.size(); k += 3) mn = std::min(mn, P[k]), mx = std::max(mx, P[k]);
+        CHECK(mn == Approx(lo[c]).margin(1e-7));
+        CHECK(mx == Approx(hi[c]).margin(1e-7));
+    }
+    std::filesystem::remove_all(dir);
+}

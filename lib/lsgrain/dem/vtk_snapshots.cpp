@@ -9,6 +9,26 @@
 #include <filesystem>
 
 namespace lsgrain {
+namespace {
+
+/// True when the walls are six planes with normals +-x, +-y, +-z facing inwards: the box between them.
+bool axisAlignedBox(const std::vector<Wall>& walls, Eigen::Vector3d& lo, Eigen::Vector3d& hi)
+{
+    if (walls.size() != 6) return false;
+    int seen[3][2] = {{0, 0}, {0, 0}, {0, 0}};
+    for (const Wall& w : walls) {
+        int axis = 0;
+        if (w.normal.cwiseAbs().maxCoeff(&axis) < 1.0 - 1e-12) return false;
+        const int side = w.normal[axis] > 0 ? 0 : 1;  // inward normal +e: the low wall
+        ++seen[axis][side];
+        (side == 0 ? lo : hi)[axis] = w.point[axis];
+    }
+    for (const auto& a : seen)
+        if (a[0] != 1 || a[1] != 1) return false;
+    return (hi - lo).minCoeff() > 0;
+}
+
+}  // namespace
 
 VtkSnapshots::VtkSnapshots(std::string dir, const std::vector<std::shared_ptr<const Shape>>& shapes, double adaptivity)
     : dir_(std::move(dir))
@@ -99,13 +119,25 @@ void VtkSnapshots::write(const Simulation& sim)
         const double extent = sim.bodies().empty() ? 1.0 : (hi - lo).maxCoeff();
         std::vector<double> xyz, stress;
         std::vector<std::int64_t> conn, offs;
+        // Walls that close an axis-aligned box (the triaxial cell) are drawn as the box's faces, each
+        // spanning the current box between the other walls (issue 18); any other wall as a square.
+        Eigen::Vector3d boxLo, boxHi;
+        const bool box = axisAlignedBox(sim.walls(), boxLo, boxHi);
         for (const Wall& w : sim.walls()) {
             const double side = w.area > 0 ? std::sqrt(w.area) : 1.2 * extent;
             const Eigen::Vector3d c = mid - w.normal * w.normal.dot(mid - w.point);
             const Eigen::Vector3d u = w.normal.unitOrthogonal(), v = w.normal.cross(u);
             const std::int64_t base = std::int64_t(xyz.size() / 3);
+            int axis = 0;
+            w.normal.cwiseAbs().maxCoeff(&axis);
             for (const auto& [s, t] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
-                const Eigen::Vector3d p = c + 0.5 * side * (s * u + t * v);
+                Eigen::Vector3d p = c + 0.5 * side * (s * u + t * v);
+                if (box) {  // the face at the wall's plane: the two other axes span [lo, hi]
+                    const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+                    p[axis] = w.point[axis];
+                    p[a1] = s < 0 ? boxLo[a1] : boxHi[a1];
+                    p[a2] = t < 0 ? boxLo[a2] : boxHi[a2];
+                }
                 xyz.insert(xyz.end(), {p.x(), p.y(), p.z()});
             }
             conn.insert(conn.end(), {base, base + 1, base + 2, base + 3});
