@@ -49,7 +49,9 @@ add_test(NAME cli.meshlab_apss COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/mesh
          ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.study COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/study.sh $<TARGET_FILE:lsgrain_cli>
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_study)
-set_tests_properties(cli.errors cli.vdb_readers cli.meshlab_apss cli.study PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
+add_test(NAME cli.study_triaxial_plots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_triaxial_plots.sh
+         $<TARGET_FILE:lsgrain_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_study_triaxial_plots)
+set_tests_properties(cli.errors cli.vdb_readers cli.meshlab_apss cli.study cli.study_triaxial_plots PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 add_test(NAME cli.errors_triaxial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors_triaxial.sh $<TARGET_FILE:lsgrain_cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_errors_triaxial)
 set_tests_properties(cli.errors_triaxial PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 # The sphere control case against YADE on the same protocol (~8 min): a long validation.

@@ -1,0 +1,108 @@
+#!/usr/bin/env bash
+# lsgrain study triaxial on a tiny two-level study (levels 0 and 20 %, 2 synthetic shapes x 4 copies,
+# as tinyConfig in tests/test_triaxial_study.cpp), then scripts/plot_study_triaxial.py --dump: every
+# PNG exists with the pixel size dumped (read from its header), every level is named in the legend
+# of each per-level figure, fig13 draws the fresh and the 20 % specimen, report.md links every figure.
+# Exit 77 (skipped) where Debian's python3-matplotlib is absent.
+# usage: study_triaxial_plots.sh LSGRAIN_BINARY SOURCE_DIR WORK_DIR
+set -euo pipefail
+bin=$1; src=$2; work=$3
+py=/usr/bin/python3
+fail() { echo "FAIL: $*"; exit 1; }
+if ! "$py" -c "import matplotlib, numpy" 2>/dev/null; then
+  echo "skip: $py lacks matplotlib or numpy (Debian python3-matplotlib): figures of the study not checked"
+  exit 77
+fi
+rm -rf "$work"; mkdir -p "$work"
+"$bin" generate --out "$work/shapes" --count 2 --seed 5 >/dev/null 2>"$work/log" || fail "generate: $(cat "$work/log")"
+cat > "$work/study.toml" <<'EOF'
+[shapes]
+files = ["shapes"]
+copies = 4
+nodes = 300
+resolution = 20
+[contact]
+mode = "deepest"
+kn = 4e6
+ks = 4e6
+restitution = 0.5
+friction = 0.5
+[specimen]
+solid_fraction = 0.04
+seed = 1
+[isotropic]
+stress = 1e5
+tolerance = 0.02
+kinetic_ratio = 1e-8
+max_steps = 400000
+[shear]
+strain_rate = 0.2
+axial_strain = 0.45
+[servo]
+alpha = 0.05
+max_speed = 0.2
+[integration]
+time_step_factor = 0.2
+local_damping = 0.3
+density_scaling = 100.0
+[output]
+every = 500
+checkpoint_every = 2000
+contacts_every = 2000
+[study]
+levels = [0, 20]
+EOF
+out=$work/out
+"$bin" study triaxial "$work/study.toml" --out "$out" 2>"$work/log" || fail "study run: $(cat "$work/log")"
+[ -s "$out/levels.csv" ] || fail "no levels.csv"
+"$py" "$src/scripts/plot_study_triaxial.py" "$out" --dump "$work/drawn.json" >"$work/plot.log" 2>&1 \
+  || fail "plot_study_triaxial.py: $(cat "$work/plot.log")"
+"$py" - "$out" "$work/drawn.json" <<'EOF'
+import csv, json, os, struct, sys
+out, dump = sys.argv[1], sys.argv[2]
+drawn = json.load(open(dump))
+figs = drawn["figures"]
+levels = [float(r["level_pct"]) for r in csv.DictReader(open(os.path.join(out, "levels.csv")))]
+errors = []
+expected = ["fig9_study", "fig10_study", "fig11_study", "fig13_study", "fig14_study", "fig15_study", "fig17_study"]
+for stem in expected:
+    if stem not in figs:
+        errors.append("%s not drawn" % stem)
+        continue
+    f = figs[stem]
+    path = os.path.join(out, stem + ".png")
+    if not os.path.isfile(path) or os.path.abspath(f["path"]) != os.path.abspath(path):
+        errors.append("%s: %s missing or not the dumped path %s" % (stem, path, f["path"]))
+        continue
+    head = open(path, "rb").read(24)
+    if head[:8] != b"\x89PNG\r\n\x1a\n" or head[12:16] != b"IHDR":
+        errors.append("%s: not a PNG" % path)
+        continue
+    w, h = struct.unpack(">II", head[16:24])
+    if (w, h) != (f["width_px"], f["height_px"]):
+        errors.append("%s: %dx%d px, the dump says %dx%d" % (stem, w, h, f["width_px"], f["height_px"]))
+    if min(w, h) < 500 or max(w, h) > 4000:
+        errors.append("%s: %dx%d px is not a readable size" % (stem, w, h))
+    labels = " | ".join(f["legend_labels"])
+    if f["per_level"]:
+        for lv in levels:  # every level named in the legend: "$A_l$ = 20 %"
+            if "$A_l$ = %g %%" % lv not in labels:
+                errors.append("%s: level %g %% not in the legend (%s)" % (stem, lv, labels))
+if figs.get("fig13_study", {}).get("levels_drawn") != ["A00.0", "A20.0"]:
+    errors.append("fig13_study: not the fresh and the 20 %% specimen: %s" % figs.get("fig13_study", {}).get("levels_drawn"))
+if "R^2" not in " ".join(figs.get("fig11_study", {}).get("legend_labels", [])):
+    errors.append("fig11_study: no R^2 in the legend")
+if not any("paper" in l for l in figs.get("fig15_study", {}).get("legend_labels", [])):
+    errors.append("fig15_study: the paper's end points not in the legend")
+report = open(os.path.join(out, "report.md")).read()
+for stem in expected:
+    if "(%s.png)" % stem not in report:
+        errors.append("report.md does not link %s.png" % stem)
+for word in ("15 D_max", "1e-3", "| 20 |"):
+    if word not in report:
+        errors.append("report.md lacks %r" % word)
+if errors:
+    print("FAIL: " + "\nFAIL: ".join(errors))
+    sys.exit(1)
+EOF
+echo "study triaxial plots: ok"
