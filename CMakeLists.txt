@@ -11,6 +11,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(LSGRAIN_BUILD_TESTS "Build the Catch2 tests" ON)
 option(LSGRAIN_BUILD_APPS "Build the lsgrain command-line tool" ON)
+option(LSGRAIN_BUILD_FUZZERS "Build the libFuzzer targets (clang; scripts/sanitize.sh)" OFF)
 
 # Debian ships OpenVDB's find module here (it needs boost-iostreams and Imath).
 find_path(LSGRAIN_OPENVDB_MODULE_DIR FindOpenVDB.cmake

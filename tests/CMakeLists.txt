@@ -27,6 +27,7 @@ add_executable(lsgrain_tests
   test_triaxial_shapes.cpp
   test_triaxial_errors.cpp
   test_micro.cpp
+  test_fuzz_regressions.cpp
   test_reliability.cpp
   test_triaxial_study.cpp
   dem_support.cpp
@@ -41,6 +42,7 @@ catch_discover_tests(lsgrain_tests TEST_SPEC "~[long]" PROPERTIES LABELS unit)
 catch_discover_tests(lsgrain_tests TEST_SPEC "[long]" TEST_PREFIX "long:" PROPERTIES LABELS long)
 
 # End-to-end CLI checks: errors, atomic outputs, and that other readers open our VDB files.
+if(TARGET lsgrain_cli)  # not in the sanitizer build (scripts/sanitize.sh)
 add_test(NAME cli.errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors.sh $<TARGET_FILE:lsgrain_cli>
          ${CMAKE_CURRENT_BINARY_DIR}/cli_errors)
 add_test(NAME cli.vdb_readers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/vdb_readers.sh $<TARGET_FILE:lsgrain_cli>
@@ -58,9 +60,14 @@ set_tests_properties(cli.errors_triaxial PROPERTIES LABELS cli SKIP_RETURN_CODE 
 add_test(NAME long:reference.sphere_control_yade COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sphere_control_yade.sh
          $<TARGET_FILE:lsgrain_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sphere_control)
 set_tests_properties(long:reference.sphere_control_yade PROPERTIES LABELS long SKIP_RETURN_CODE 77)
+endif()
 
 # find_package(lsgrain) from a user's project: install to a scratch prefix, build a consumer.
 add_test(NAME install.consumer COMMAND ${CMAKE_COMMAND}
   -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_test -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 set_tests_properties(install.consumer PROPERTIES LABELS install)
+
+if(LSGRAIN_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Sanitizer job (CI runs it after the tests; docs/validation.md, "Sanitizers and fuzzing"): builds
+# the library, the fast unit tests and the fuzz targets with clang, ASan + UBSan, into
+# ${LSGRAIN_ASAN_BUILD:-build-asan}; runs the unit tests (label "unit", less the heavy ones below)
+# and each fuzz target for LSGRAIN_FUZZ_SECONDS (default 60; 0 skips fuzzing). Zero reports is
+# the bar: any ASan/UBSan/LSan report fails its test. `--build-only`: configure and build only.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh --sanitize
+build=${LSGRAIN_ASAN_BUILD:-build-asan}
+jobs=${LSGRAIN_JOBS:-$(nproc)}
+seconds=${LSGRAIN_FUZZ_SECONDS:-60}
+supp=$PWD/tests/fuzz/sanitizer_suppressions
+flags="-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined -fsanitize=fuzzer-no-link"
+flags+=" -fsanitize-ignorelist=$supp/ubsan_ignorelist.txt"
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Asan -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
+  -DCMAKE_CXX_FLAGS="$flags" -DLSGRAIN_BUILD_APPS=OFF -DLSGRAIN_BUILD_FUZZERS=ON \
+  -DLSGRAIN_FUZZ_SECONDS="$seconds" >/dev/null
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1:strict_init_order=1:check_initialization_order=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+export LSAN_OPTIONS=suppressions=$supp/lsan.txt:print_suppressions=0
+cmake --build "$build" -j "$jobs"
+[ "${1:-}" = "--build-only" ] && exit 0
+cd "$build"
+# Unit tests too slow under the sanitizers (minutes each, measured): DEM/triaxial runs whose code
+# the faster DEM tests and fuzz_checkpoint also cover. A ctest regex over the Catch2 test names.
+skip='^$'
+ctest --output-on-failure -j "$jobs" --timeout 900 -L unit -E "$skip"
+if [ "$seconds" != 0 ]; then ctest --output-on-failure -j "$jobs" -L fuzz; fi
