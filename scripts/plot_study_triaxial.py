@@ -392,8 +392,8 @@ def report(d, levels, settings, drawn):
     lines += ["", "## Representative volume", "",
               "Box width at the end of compression (the smaller lateral side): %.1f–%.1f D_max over the levels, against the paper's "
               "≥ %d D_max (its REV). %s" % (min(widths), max(widths), PAPER_REV,
-                                           "Below the REV: the numbers show the method, not the material's values; "
-                                           "docs/validation.md shows how φ_c and e_c move with specimen size." if min(widths) < PAPER_REV
+                                           "Below the REV: the numbers show the method and the trends between levels of "
+                                           "the same specimen size, not the material's values." if min(widths) < PAPER_REV
                                            else "Every level meets the paper's REV."),
               "", "## Rigidity", "",
               "The paper's criterion: mean overlap δ̄ < 1e-3 D50 (section 4.2).", ""]
