@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <fstream>
 #include <random>
+#include <sstream>
 
 namespace test {
 
@@ -167,6 +169,22 @@ std::string sharedScans()
     if (std::filesystem::is_directory(p)) return p.string();
     std::printf("note: %s is absent; skipping tests on real scans\n", p.string().c_str());
     return {};
+}
+
+std::string scratchDir(const std::string& name)
+{
+    const std::filesystem::path d = std::filesystem::temp_directory_path() / ("lsgrain-test-" + name);
+    std::filesystem::remove_all(d);
+    std::filesystem::create_directories(d);
+    return d.string();
+}
+
+std::string readFile(const std::string& path)
+{
+    std::ifstream f(path, std::ios::binary);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
 }
 
 }  // namespace test

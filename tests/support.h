@@ -33,6 +33,11 @@ Polyhedral polyhedral(const lsgrain::Mesh& m, int quadrature = 4);
 /// Random rotation (deterministic from seed).
 Eigen::Matrix3d rotation(unsigned seed);
 
+/// An empty scratch folder in the temp directory, "lsgrain-test-NAME" (removed and made anew).
+std::string scratchDir(const std::string& name);
+/// A whole file as bytes ("" when unreadable).
+std::string readFile(const std::string& path);
+
 /// Path of a shared scan folder, or "" (with a printed note) when ../shared is absent.
 std::string sharedScans();
 

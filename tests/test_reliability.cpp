@@ -30,13 +30,7 @@ lsgrain::LoadedMesh sphereOfDiameter(double deq, const std::string& name)
     return test::asLoaded(test::scaled(unit, {s, s, s}), name);
 }
 
-fs::path scratch(const std::string& name)
-{
-    const fs::path p = fs::temp_directory_path() / ("lsgrain_reliability_" + name);
-    fs::remove_all(p);
-    fs::create_directories(p);
-    return p;
-}
+fs::path scratch(const std::string& name) { return test::scratchDir("reliability-" + name); }
 
 std::size_t entries(const fs::path& dir)
 {

@@ -1,6 +1,7 @@
 // Triaxial protocol (triaxial/): config errors, the end of isotropic compression (Love-Weber
 // against the walls), kill-and-resume giving the uninterrupted run's state bit for bit.
 #include "dem_support.h"
+#include "support.h"
 #include "lsgrain/error.h"
 #include "lsgrain/io/vdb_file.h"
 #include "lsgrain/triaxial/triaxial_config.h"
@@ -18,21 +19,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path scratch(const std::string& name)
-{
-    const fs::path d = fs::temp_directory_path() / ("lsgrain-test-triaxial-" + name);
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
+fs::path scratch(const std::string& name) { return test::scratchDir("triaxial-" + name); }
 
-std::string readAll(const fs::path& p)
-{
-    std::ifstream f(p, std::ios::binary);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
+std::string readAll(const fs::path& p) { return test::readFile(p.string()); }
 
 /// Level-set spheres (the control case): 27 of radius 10 mm, frictionless compression to 100 kPa,
 /// then a short shear (2 % at a rate giving an inertial number ~1e-3).

@@ -2,6 +2,7 @@
 // exists; the checkpoint carries a checksum and the config it ran (a changed friction is refused,
 // a changed output cadence is not); flipped bytes are refused; the config's body count is bounded.
 #include "dem_support.h"
+#include "support.h"
 #include "lsgrain/error.h"
 #include "lsgrain/io/vdb_file.h"
 #include "lsgrain/triaxial/checkpoint_guard.h"
@@ -18,21 +19,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path scratch(const std::string& name)
-{
-    const fs::path d = fs::temp_directory_path() / ("lsgrain-test-triaxial-errors-" + name);
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
+fs::path scratch(const std::string& name) { return test::scratchDir("triaxial-errors-" + name); }
 
-std::string readAll(const fs::path& p)
-{
-    std::ifstream f(p, std::ios::binary);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
+std::string readAll(const fs::path& p) { return test::readFile(p.string()); }
 
 /// 8 level-set spheres of radius 10 mm in a loose box: a few hundred steps take well under a second.
 TriaxialConfig tinyConfig(const fs::path& dir)

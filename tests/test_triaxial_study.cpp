@@ -1,6 +1,8 @@
 // The paper's study as one call (study/triaxial_study.h; issue 15): a two-level study on a tiny
 // set runs end to end; its table equals each level's own summaries; a study stopped in its second
 // level and resumed gives the uninterrupted study's table; bad configs write nothing.
+#include "support.h"
+
 #include "lsgrain/abrasion/abrade_files.h"
 #include "lsgrain/generate/ballast_generator.h"
 #include "lsgrain/mesh/save_mesh.h"
@@ -19,21 +21,9 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-fs::path scratch(const std::string& name)
-{
-    const fs::path d = fs::temp_directory_path() / ("lsgrain-test-study-" + name);
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
+fs::path scratch(const std::string& name) { return test::scratchDir("study-" + name); }
 
-std::string readAll(const fs::path& p)
-{
-    std::ifstream f(p, std::ios::binary);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
+std::string readAll(const fs::path& p) { return test::readFile(p.string()); }
 
 /// Two generated shapes x 4 copies, 300 nodes, a fast shear to eps1 0.45: ~1 s a level.
 fs::path tinyConfig(const fs::path& d, const std::string& study)
