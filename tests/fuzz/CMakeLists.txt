@@ -22,8 +22,13 @@ function(lsgrain_fuzzer name source)
   target_compile_definitions(fuzz_${name} PRIVATE ${ARGN})
   add_test(NAME fuzz.${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh
            $<TARGET_FILE:fuzz_${name}> ${name} ${LSGRAIN_FUZZ_SECONDS} ${work})
-  set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz FIXTURES_REQUIRED fuzz_seeds)
+  set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz FIXTURES_REQUIRED fuzz_seeds
+                       ENVIRONMENT "LSGRAIN_FUZZ_ARGS=-seed=1 ${fuzz_args_${name}}")
 endfunction()
+# A known out-of-memory input inside OpenVDB (docs/validation.md, "Sanitizers and fuzzing"):
+# Transform::read allocates a string length read from the file (up to 4 GB). Forked, such inputs
+# are set aside and the run goes on; a crash, leak or UB report still fails.
+set(fuzz_args_vdb "-fork=1 -ignore_ooms=1")
 foreach(ext stl obj ply off)
   lsgrain_fuzzer(mesh_${ext} fuzz_mesh.cpp "LSGRAIN_FUZZ_EXT=\".${ext}\"")
 endforeach()
