@@ -9,6 +9,7 @@
 #include "lsgrain/particle.h"
 #include "lsgrain/study/grading.h"
 #include "lsgrain/study/study_outputs.h"
+#include "lsgrain/io/staging_folder.h"
 #include "lsgrain/io/text_file.h"
 
 #include <algorithm>
@@ -74,6 +75,7 @@ void addStudyCommand(CLI::App& app)
         validateLevels(args->study.abrasion.levelsPct);
         validate(args->study.apss);
         args->study.density = po.density;
+        checkOutputFolder(args->out);  // before the work, not after
         const std::vector<GradingLimit> grading = args->grading.empty() ? std::vector<GradingLimit>{} : readGrading(args->grading);
         const auto in = expandInputs(args->inputs);
         std::map<std::string, std::string> stems;

@@ -149,6 +149,7 @@ expect_error "shape bad --json"      "nodir/x.json: folder .* does not exist" sh
 expect_error "abrade new --out removed" "open.stl: mesh is open" abrade "$B/open.stl" --out "$work/out/new/deeper"
 expect_error "abrade --out FILE"     "afile: exists and is not a folder" abrade "$good" --out "$work/afile"
 expect_error "study --out FILE"      "afile: exists and is not a folder" study shapes "$good" --out "$work/afile"
+expect_error "study --out under FILE" "afile/x: .*afile is not a folder" study shapes "$good" --out "$work/afile/x"
 # A directory given as a mesh, a mesh too small for APSS: the file is named.
 expect_error "shape directory"       "bad: is a folder"           shape "$B" --csv "$work/out/x.csv"
 expect_error "asperity few vertices" "tetra.stl: mesh has 4 vertices, APSS needs at least" asperity "$B/tetra.stl" -o "$work/out/x.ply"

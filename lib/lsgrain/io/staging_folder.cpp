@@ -19,6 +19,16 @@ void makeOutputFolder(const std::string& dir)
     if (::access(dir.c_str(), W_OK | X_OK) != 0) throw Error(dir + ": folder is not writable");
 }
 
+void checkOutputFolder(const std::string& dir)
+{
+    std::error_code ec;
+    fs::path p = fs::absolute(dir, ec).lexically_normal();
+    if (fs::exists(p, ec) && !fs::is_directory(p, ec)) throw Error(dir + ": exists and is not a folder");
+    while (!p.empty() && !fs::exists(p, ec) && p != p.parent_path()) p = p.parent_path();
+    if (!fs::is_directory(p, ec)) throw Error(dir + ": " + p.string() + " is not a folder");
+    if (::access(p.c_str(), W_OK | X_OK) != 0) throw Error(dir + ": folder " + p.string() + " is not writable");
+}
+
 void checkOutputFile(const std::string& path)
 {
     std::error_code ec;

@@ -13,6 +13,10 @@ namespace lsgrain {
 /// writable folder.
 void makeOutputFolder(const std::string& dir);
 
+/// Checks, before any work and without creating anything, that `dir` is or can be made a writable
+/// folder (its nearest existing ancestor is a writable folder). Throws lsgrain::Error naming it.
+void checkOutputFolder(const std::string& dir);
+
 /// Checks, before any work, that `path` can be written: not a folder, and its parent folder exists
 /// and is writable. Throws lsgrain::Error naming the path.
 void checkOutputFile(const std::string& path);

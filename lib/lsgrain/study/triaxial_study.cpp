@@ -69,7 +69,7 @@ TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& c, const std::st
 {
     validateStudyLevels(c.levelsPct);
     std::error_code ec;
-    if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw Error(dir + ": exists and is not a folder");
+    checkOutputFolder(dir);
     const std::string settingsPath = dir + "/study.json";
     const bool started = fs::exists(settingsPath, ec);
     if (started && !resume) throw Error(dir + ": holds a study already (use --resume, or another folder)");
