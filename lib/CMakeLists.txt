@@ -7,6 +7,7 @@ add_library(lsgrain
   lsgrain/mesh/clean_mesh.cpp
   lsgrain/mesh/load_mesh.cpp
   lsgrain/mesh/read_ply.cpp
+  lsgrain/mesh/read_off.cpp
   lsgrain/mesh/save_mesh.cpp
   lsgrain/io/atomic_file.cpp
   lsgrain/io/staging_folder.cpp

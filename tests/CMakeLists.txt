@@ -7,6 +7,7 @@ add_executable(lsgrain_tests
   test_clean_mesh.cpp
   test_mesh_io.cpp
   test_read_ply.cpp
+  test_read_off.cpp
   test_mass_properties.cpp
   test_shape_indices.cpp
   test_scans.cpp

@@ -119,7 +119,7 @@ double sphereOnPlateForce(const std::shared_ptr<const Shape>& s, const LinearLaw
 
 }  // namespace
 
-TEST_CASE("sphere-plate static force: traction mode gives k pi R h^2 for any node count; node mode scales with it", "[dem]")
+TEST_CASE("sphere-plate static force: traction mode gives k pi R h^2 for any node count, node mode scales with it", "[dem]")
 {
     const auto grid = test::sphereGrid(R);
     LinearLawParams tr;

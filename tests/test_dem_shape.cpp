@@ -104,7 +104,7 @@ TEST_CASE("Shape of a rotated ellipsoid: principal frame along its axes", "[dem]
     CHECK(s.boundingRadius() <= axes[0] + 0.0006 * 1.001);       // tip + one voxel
 }
 
-TEST_CASE("Shape nodes are deterministic for a seed; bad options are refused", "[dem]")
+TEST_CASE("Shape nodes are deterministic for a seed, bad options are refused", "[dem]")
 {
     openvdb::initialize();
     auto g = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(0.01f, openvdb::Vec3f(0.0f), 0.0005f, 3.0f);

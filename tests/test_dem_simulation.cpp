@@ -184,7 +184,7 @@ TEST_CASE("frictionless undamped packing of 200 bodies: total energy drift < 0.5
     CHECK(worst < 0.005);      // the acceptance limit
 }
 
-TEST_CASE("same forces whatever the body order; 1 and 2 threads give identical trajectories", "[dem]")
+TEST_CASE("same forces whatever the body order, 1 and 2 threads give identical trajectories", "[dem]")
 {
     LinearLawParams p;
     p.kn = 2e4;
@@ -305,7 +305,7 @@ TEST_CASE("15000 bodies of 75 shapes cost little more than the 75 shapes", "[dem
     CHECK(sim.memoryBytes() < 0.2 * double(shapeBytes));  // "little more memory than the 75 shapes"
 }
 
-TEST_CASE("damping: global damping decays a free body's velocity as exp(-c t); local damping settles a sphere on a wall", "[dem]")
+TEST_CASE("damping: global damping decays a free body's velocity as exp(-c t), local damping settles a sphere on a wall", "[dem]")
 {
     const auto s = test::shapeOf(*test::sphereGrid(0.01), 500);
     {

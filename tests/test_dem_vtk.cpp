@@ -45,11 +45,13 @@ Vtp readVtp(const std::string& path)
         std::vector<double> out;
         const char* p = all.data() + off + 8;
         const std::size_t size = type == "Int32" || type == "Float32" ? 4 : 8;
+        // memcpy: the appended data is not aligned for the element type (UB through a cast pointer).
+        auto at = [&](auto x, std::size_t k) { std::memcpy(&x, p + k * sizeof x, sizeof x); return double(x); };
         for (std::size_t k = 0; k < bytes / size; ++k) {
-            if (type == "Float64") out.push_back(reinterpret_cast<const double*>(p)[k]);
-            else if (type == "Float32") out.push_back(double(reinterpret_cast<const float*>(p)[k]));
-            else if (type == "Int64") out.push_back(double(reinterpret_cast<const std::int64_t*>(p)[k]));
-            else out.push_back(double(reinterpret_cast<const std::int32_t*>(p)[k]));
+            if (type == "Float64") out.push_back(at(double(0), k));
+            else if (type == "Float32") out.push_back(at(float(0), k));
+            else if (type == "Int64") out.push_back(at(std::int64_t(0), k));
+            else out.push_back(at(std::int32_t(0), k));
         }
         v.arrays[name] = out;
     }

@@ -106,7 +106,7 @@ TEST_CASE("fabric: anisotropy tensors and Eq. 11 on contacts with prescribed dis
     CHECK(std::abs(a.a_c + a.a_n + a.a_t - a.qOverP) > 0.5 * std::abs(a.a_cf));
 }
 
-TEST_CASE("fabric: isotropic contacts have no anisotropy; branches off the normal give a_s", "[micro]")
+TEST_CASE("fabric: isotropic contacts have no anisotropy, branches off the normal give a_s", "[micro]")
 {
     const Eigen::Matrix3d Z = Eigen::Matrix3d::Zero();
     ContactSnapshot s = syntheticFabric(Z, Z, Z, 1.0, 0.01, 100000);
@@ -203,7 +203,7 @@ TEST_CASE("friction mobilization: ratio of means and mean of ratios", "[micro]")
     CHECK(m.meanNormalForce == Approx(2));
 }
 
-TEST_CASE("contact snapshots: exact round trip; another version, truncation and garbage are errors", "[micro]")
+TEST_CASE("contact snapshots: exact round trip, another version, truncation and garbage are errors", "[micro]")
 {
     const fs::path dir = fs::temp_directory_path() / "lsgrain-test-micro";
     fs::remove_all(dir);

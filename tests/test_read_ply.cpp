@@ -206,7 +206,7 @@ TEST_CASE("readPly fan-triangulates polygons and drops faces of fewer than 3 ver
     }
 }
 
-TEST_CASE("readPly skips other properties (lists too) and other elements; comments; CRLF header", "[mesh][ply]")
+TEST_CASE("readPly skips other properties (lists too) and other elements, comments, CRLF header", "[mesh][ply]")
 {
     for (const char* format : {kAscii, kLittle, kBig})
         for (const std::string eol : {"\n", "\r\n"}) {

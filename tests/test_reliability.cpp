@@ -73,7 +73,7 @@ TEST_CASE("level names must differ at their printed precision", "[reliability][a
     REQUIRE_THROWS_AS(lsgrain::validateLevels({std::nan("")}), lsgrain::Error);
 }
 
-TEST_CASE("a stray-shell fraction outside [0, 1) is refused", "[reliability][mesh]")
+TEST_CASE("a stray-shell fraction outside 0 to below 1 is refused", "[reliability][mesh]")
 {
     lsgrain::CleanOptions o;
     for (double f : {-1.0, 1.0, 2.0, std::nan("")}) {

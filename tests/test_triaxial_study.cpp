@@ -52,7 +52,7 @@ std::size_t entries(const fs::path& dir)
 
 }  // namespace
 
-TEST_CASE("study: two levels end to end; the table is each level's own summaries", "[study][triaxial]")
+TEST_CASE("study: two levels end to end, the table is each level's own summaries", "[study][triaxial]")
 {
     const fs::path d = scratch("e2e");
     const auto cfg = readTriaxialStudyConfig(tinyConfig(d, "[study]\nlevels = [0, 20]\n").string());

@@ -33,6 +33,10 @@ void BroadPhase::rebuild(const std::vector<Eigen::Vector3d>& x, const std::vecto
     // Cell edge = the largest interaction range, so partners lie in the 27 cells around a body.
     const double rMax = *std::max_element(r.begin(), r.end()), cell = 2 * rMax + skin_;
     auto cellOf = [&](const Eigen::Vector3d& p) {
+        // A position beyond 2^30 cells cannot be a cell index (int overflow is UB): a blown-up run.
+        if (!((p / cell).cwiseAbs().maxCoeff() < double(1 << 30)))
+            throw Error("simulation blew up: a body is at (" + num(p.x()) + ", " + num(p.y()) + ", " + num(p.z()) +
+                        ") m, beyond any specimen");
         return Eigen::Vector3i(int(std::floor(p.x() / cell)), int(std::floor(p.y() / cell)), int(std::floor(p.z() / cell)));
     };
     auto key = [](int i, int j, int k) {

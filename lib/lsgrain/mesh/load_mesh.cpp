@@ -1,5 +1,6 @@
 #include "lsgrain/mesh/load_mesh.h"
 
+#include "lsgrain/mesh/read_off.h"
 #include "lsgrain/mesh/read_ply.h"
 
 #include <algorithm>
@@ -72,6 +73,11 @@ Mesh readMeshFile(const std::string& path, double scale)
         if (probe.tellg() == 0) throw Error(path + ": file is empty");
     }
     Mesh out;
+    if (looksLikeOff(path)) {  // our reader: assimp 5.2 trusts OFF counts and indices (fuzzing)
+        out = readOff(path, scale);
+        if (out.triangles.empty()) throw Error(path + ": file holds no triangles");
+        return out;
+    }
     if (isPly(path)) {  // our reader: assimp 5.2 misreads binary PLY starting with a whitespace byte
         out = readPly(path, scale);
         if (out.triangles.empty()) throw Error(path + ": file holds no triangles");

@@ -249,9 +249,10 @@ Mesh readPly(const std::string& path, double scale)
                 get(p.countType, v);
                 if (!(v >= 0 && v == std::floor(v)))
                     throw fail("bad list length " + num(v) + " in " + e.name + " " + std::to_string(i) + of);
-                const auto n = static_cast<std::uint64_t>(v);
-                if (n > (cur.left() + 1) / (ascii ? 2 : p.type.size))
+                // Range check in double first: casting a value beyond 2^64 to an integer is UB.
+                if (v > double((cur.left() + 1) / (ascii ? 2 : p.type.size)))
                     throw fail("file ends inside " + e.name + " " + std::to_string(i) + of);
+                const auto n = static_cast<std::uint64_t>(v);
                 const bool indices = k == fi && j == pl;
                 poly.clear();
                 for (std::uint64_t c = 0; c < n; ++c) {
