@@ -27,13 +27,9 @@ cd "$build"
 # over the Catch2 names: the 30 % scan abrasion, the b/CFL/redistancing sweep, the two shape
 # studies, the block on a slope, the 200-body packing and the two triaxial runs.
 skip='^(real scan abraded to 30 %|the shape at a mass loss depends neither|study of a sphere: no concave vertex|study outputs: tables|block on an inclined wall|frictionless undamped packing of 200 bodies|triaxial on level-set spheres|triaxial: a run stopped mid-shear)'
-# Unit tests with an open sanitizer report in code being changed elsewhere (docs/validation.md):
-# left out until fixed. test_dem_vtk.cpp's readVtp loads floats through misaligned pointers.
-open_unit='^VTK snapshots: bodies in world space'
-ctest --output-on-failure -j "$jobs" --timeout 900 -L unit -E "$skip|$open_unit"
-# Fuzz targets left out of CI until their open findings are fixed (docs/validation.md; inputs in
-# tests/fuzz/regressions/open/<target>/); scripts/fuzz.sh runs them. mesh_ply, mesh_off: our
-# loader; vdb: OpenVDB's reader allocates sizes read from the file (bad_alloc in Release, which
-# readLevelSets turns into an error; ASan reports it instead).
-open_fuzz='^fuzz\.(mesh_ply|mesh_off|vdb)$'
+ctest --output-on-failure -j "$jobs" --timeout 900 -L unit -E "$skip"
+# Fuzz targets left out of CI while their findings are open (docs/validation.md); scripts/fuzz.sh
+# runs them. vdb: OpenVDB's own reader allocates sizes read from the file (bad_alloc in Release,
+# which readLevelSets turns into an error; ASan reports it instead) and loads a bool from raw bytes.
+open_fuzz='^fuzz\.vdb$'
 if [ "$seconds" != 0 ]; then ctest --output-on-failure -j "$jobs" -L fuzz -E "$open_fuzz"; fi

@@ -41,6 +41,11 @@ TEST_CASE("readOff reads a cube of quads with comments and colours", "[mesh][off
     for (const auto& t : m.triangles) v += m.vertices[t[0]].dot(m.vertices[t[1]].cross(m.vertices[t[2]])) / 6.0;
     CHECK(v == Approx(8.0).epsilon(1e-12));
     CHECK(lsgrain::looksLikeOff(put("cube.dat", kCube)));
+    // Without the keyword: the counts come first.
+    const lsgrain::Mesh bare = lsgrain::readOff(put("bare.off", kCube.substr(kCube.find('\n') + 1)));
+    CHECK(bare.triangles.size() == 12);
+    // Fuzzing: a headerless count of 8.2e12 vertices was an out-of-memory in assimp.
+    REQUIRE_THROWS_WITH(lsgrain::readOff(put("oom.off", "008200000000000 2")), Contains("oom.off: file ends before the edge count"));
 }
 
 TEST_CASE("readOff refuses every truncation, absurd counts, bad indices and binary OFF", "[mesh][off]")

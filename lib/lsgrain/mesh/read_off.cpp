@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -46,6 +47,9 @@ bool isKeyword(const std::string& w)
 
 bool looksLikeOff(const std::string& path)
 {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (ext == ".off") return true;
     std::ifstream f(path, std::ios::binary);
     std::string w;
     return bool(f >> w) && isKeyword(w);
@@ -61,8 +65,11 @@ Mesh readOff(const std::string& path, double scale)
     Words in{text};
     std::string w;
     auto fail = [&](const std::string& what) { return Error(path + ": " + what); };
-    if (!in.next(w) || !isKeyword(w)) throw fail("not an OFF file (no OFF keyword)");
-    const bool dim4 = w.find('4') != std::string::npos;
+    if (!in.next(w)) throw fail("file is empty");
+    bool dim4 = false;
+    if (isKeyword(w)) dim4 = w.find('4') != std::string::npos;
+    else if (w.find_first_not_of("0123456789") == std::string::npos) in.at -= w.size();  // no keyword: counts first
+    else throw fail("not an OFF file (no OFF keyword or counts)");
     auto integer = [&](const char* what) {
         if (!in.next(w)) throw fail(std::string("file ends before the ") + what);
         char* end = nullptr;
