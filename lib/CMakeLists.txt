@@ -13,6 +13,7 @@ add_library(lsgrain
   lsgrain/io/staging_folder.cpp
   lsgrain/io/shape_table.cpp
   lsgrain/io/vdb_file.cpp
+  lsgrain/io/check_vdb_file.cpp
   lsgrain/levelset/from_mesh.cpp
   lsgrain/levelset/to_mesh.cpp
   lsgrain/levelset/mass_properties.cpp

@@ -28,8 +28,4 @@ cd "$build"
 # studies, the block on a slope, the 200-body packing and the two triaxial runs.
 skip='^(real scan abraded to 30 %|the shape at a mass loss depends neither|study of a sphere: no concave vertex|study outputs: tables|block on an inclined wall|frictionless undamped packing of 200 bodies|triaxial on level-set spheres|triaxial: a run stopped mid-shear)'
 ctest --output-on-failure -j "$jobs" --timeout 900 -L unit -E "$skip"
-# Fuzz targets left out of CI while their findings are open (docs/validation.md); scripts/fuzz.sh
-# runs them. vdb: OpenVDB's own reader allocates sizes read from the file (bad_alloc in Release,
-# which readLevelSets turns into an error; ASan reports it instead) and loads a bool from raw bytes.
-open_fuzz='^fuzz\.vdb$'
-if [ "$seconds" != 0 ]; then ctest --output-on-failure -j "$jobs" -L fuzz -E "$open_fuzz"; fi
+if [ "$seconds" != 0 ]; then ctest --output-on-failure -j "$jobs" -L fuzz; fi

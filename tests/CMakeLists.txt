@@ -30,6 +30,7 @@ add_executable(lsgrain_tests
   test_micro.cpp
   test_fuzz_regressions.cpp
   test_reliability.cpp
+  test_check_vdb_file.cpp
   test_triaxial_study.cpp
   dem_support.cpp
 )

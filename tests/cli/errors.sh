@@ -45,10 +45,10 @@ expect_error "shape batch" "open.stl" shape "$good" "$B/open.stl" --csv "$work/o
 "$bin" shape "$good" "$B/open.stl" --skip-bad --csv "$work/out/skip.csv" 2>"$work/stderr"
 if [ $? -eq 0 ] && [ "$(wc -l <"$work/out/skip.csv")" -eq 2 ] && grep -q "skipped.*open.stl" "$work/stderr"; then ok "shape --skip-bad"; else bad "shape --skip-bad"; fi
 rm -f "$work/out"/*
-expect_error "vdb2mesh not-vdb" "garbage.stl: cannot read VDB" vdb2mesh "$B/garbage.stl" -o "$work/out/x.stl"
+expect_error "vdb2mesh not-vdb" "garbage.stl: not a VDB file" vdb2mesh "$B/garbage.stl" -o "$work/out/x.stl"
 "$bin" mesh2vdb "$good" -o "$work/good.vdb" 2>/dev/null || bad "mesh2vdb good"
 head -c 2000 "$work/good.vdb" > "$work/truncated.vdb"
-expect_error "vdb2mesh truncated" "truncated.vdb: cannot read VDB" vdb2mesh "$work/truncated.vdb" -o "$work/out/x.stl"
+expect_error "vdb2mesh truncated" "truncated.vdb: corrupt or truncated VDB file" vdb2mesh "$work/truncated.vdb" -o "$work/out/x.stl"
 expect_error "vdb2mesh grid" "no level-set grid named 'nope'" vdb2mesh "$work/good.vdb" --grid nope -o "$work/out/x.stl"
 expect_error "vdb2mesh format" "unknown mesh format" vdb2mesh "$work/good.vdb" -o "$work/out/x.xyz"
 expect_error "vdb2mesh iso" "good.vdb: --iso 1 m lies outside grid .*narrow band" vdb2mesh "$work/good.vdb" --iso 1 -o "$work/out/x.stl"

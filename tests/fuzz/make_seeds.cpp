@@ -104,6 +104,26 @@ int main(int argc, char** argv)
         fs::create_directories(out / "vdb");
         lsgrain::writeVdb((out / "vdb/sphere.vdb").string(), {a});
         lsgrain::writeVdb((out / "vdb/two_grids.vdb").string(), {a, b});
+        // Small files through each of checkVdbFile's paths: zip, mask compression only, half floats with blosc, an
+        // instance beside a vector grid.
+        auto c = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(0.004f, openvdb::Vec3f(0, 0, 0), 0.001f, 3.0f);
+        c->setName("small");
+        auto half = c->deepCopy();
+        half->setSaveFloatAsHalf(true);
+        auto instance = c->copy();
+        instance->setName("instance");
+        auto vec = openvdb::Vec3SGrid::create();
+        vec->tree().setValue(openvdb::Coord(1, 2, 3), openvdb::Vec3s(1, 2, 3));
+        const std::pair<const char*, std::uint32_t> modes[] = {
+            {"zip.vdb", openvdb::io::COMPRESS_ZIP | openvdb::io::COMPRESS_ACTIVE_MASK},
+            {"mask_only.vdb", openvdb::io::COMPRESS_ACTIVE_MASK},
+            {"half_blosc.vdb", openvdb::io::COMPRESS_BLOSC | openvdb::io::COMPRESS_ACTIVE_MASK}};
+        for (const auto& [name, mode] : modes) {
+            openvdb::io::File f((out / "vdb" / name).string());
+            f.setCompression(mode);
+            f.write(mode == openvdb::io::COMPRESS_ACTIVE_MASK ? openvdb::GridPtrVec{c, vec, instance} : openvdb::GridPtrVec{mode & openvdb::io::COMPRESS_BLOSC ? half : c});
+            f.close();
+        }
         // Checkpoints of the fuzz target's simulation: before the first step, and in contact.
         auto sim = fuzz::checkpointSimulation(true);
         for (const char* name : {"start.bin", "contact.bin"}) {

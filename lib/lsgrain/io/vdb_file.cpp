@@ -2,6 +2,7 @@
 
 #include "lsgrain/error.h"
 #include "lsgrain/io/atomic_file.h"
+#include "lsgrain/io/check_vdb_file.h"
 #include "lsgrain/levelset/check_level_set.h"
 #include "lsgrain/version.h"
 
@@ -29,16 +30,19 @@ std::vector<openvdb::FloatGrid::Ptr> readLevelSets(const std::string& path)
 {
     openvdb::initialize();
     if (!std::filesystem::is_regular_file(path)) throw Error(path + ": no such file");
+    // Our walk first (OpenVDB 10.0's reader trusts sizes in the file), then OpenVDB reads only the
+    // float grids the walk checked.
+    const std::vector<VdbGridEntry> entries = checkVdbFile(path);
     std::vector<openvdb::FloatGrid::Ptr> out;
     try {
         openvdb::io::File file(path);
         file.open(/*delayLoad=*/false);
-        openvdb::GridPtrVecPtr grids = file.getGrids();
-        file.close();
-        for (const auto& g : *grids) {
-            auto f = openvdb::gridPtrCast<openvdb::FloatGrid>(g);
+        for (const VdbGridEntry& e : entries) {
+            if (!e.isFloat) continue;
+            auto f = openvdb::gridPtrCast<openvdb::FloatGrid>(file.readGrid(e.name));
             if (f && f->getGridClass() == openvdb::GRID_LEVEL_SET) out.push_back(f);
         }
+        file.close();
     } catch (const std::exception& e) {
         throw Error(path + ": cannot read VDB: " + e.what());
     }
