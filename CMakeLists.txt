@@ -11,6 +11,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(LSGRAIN_BUILD_TESTS "Build the Catch2 tests" ON)
 option(LSGRAIN_BUILD_APPS "Build the lsgrain command-line tool" ON)
+option(LSGRAIN_BUILD_PYTHON "Build the Python module (pybind11)" ON)
 option(LSGRAIN_BUILD_FUZZERS "Build the libFuzzer targets (clang; scripts/sanitize.sh)" OFF)
 
 # Debian ships OpenVDB's find module here (it needs boost-iostreams and Imath).
@@ -26,6 +27,9 @@ find_package(assimp REQUIRED)
 
 include(GNUInstallDirs)
 add_subdirectory(lib)
+if(LSGRAIN_BUILD_PYTHON)
+  add_subdirectory(lib/python)
+endif()
 if(LSGRAIN_BUILD_APPS)
   add_subdirectory(apps)
 endif()

@@ -76,6 +76,9 @@ target_include_directories(lsgrain PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(lsgrain PUBLIC OpenVDB::openvdb TBB::tbb Eigen3::Eigen PRIVATE assimp::assimp)
 target_compile_options(lsgrain PRIVATE -Wall -Wextra)
+# Our copies of OpenVDB's template symbols stay private to the library (lsgrain.map says why).
+target_link_options(lsgrain PRIVATE "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/lsgrain.map")
+set_target_properties(lsgrain PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lsgrain.map)
 # The flow's speed kernel (abrasion/flow_speed.h) vectorises only without errno and FP-trap
 # semantics; neither changes a computed value.
 set_source_files_properties(lsgrain/abrasion/firey_flow.cpp lsgrain/abrasion/band_redistance.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")

@@ -8,6 +8,7 @@ pkgs=(cmake make g++ pkg-config
       libopenvdb-dev libtbb-dev libeigen3-dev libassimp-dev libboost-iostreams-dev libimath-dev
       libcli11-dev nlohmann-json3-dev libtomlplusplus-dev catch2
       python3 python3-numpy python3-matplotlib libopenvdb-tools python3-openvdb
+      pybind11-dev python3-dev python3-pytest   # the Python module and its tests (docs/python.md)
       meshlab xvfb xauth   # the MeshLab APSS comparison (tests/cli/meshlab_apss.sh)
       )
 # VTK's own reader checks our .vtp snapshots (tests/test_dem_vtk.cpp). Debian's python3-vtk9

@@ -73,3 +73,11 @@ set_tests_properties(install.consumer PROPERTIES LABELS install)
 if(LSGRAIN_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
+
+# The Python module against the library and the CLI (pytest, Debian python3-pytest).
+if(TARGET lsgrain_python AND TARGET lsgrain_cli)
+  add_test(NAME python.pytest
+           COMMAND ${LSGRAIN_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.pytest PROPERTIES LABELS python TIMEOUT 900 ENVIRONMENT
+    "PYTHONPATH=$<TARGET_FILE_DIR:lsgrain_python>;LSGRAIN_CLI=$<TARGET_FILE:lsgrain_cli>;LSGRAIN_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+endif()

@@ -1,0 +1,153 @@
+// Firey abrasion from Python: FireyFlow, abrade_to_levels (one particle, in memory) and
+// abrade_files (the `lsgrain abrade` batch). Long calls release the GIL and stop on Ctrl-C.
+#include "py_support.h"
+
+#include "lsgrain/abrasion/abrade_files.h"
+#include "lsgrain/abrasion/abrade_levels.h"
+#include "lsgrain/abrasion/firey_flow.h"
+#include "lsgrain/mesh/units.h"
+
+#include <pybind11/functional.h>
+#include <pybind11/stl.h>
+
+#include <limits>
+
+namespace lsgrain::python {
+namespace {
+
+FireyOptions flowOptions(double b, double cfl)
+{
+    FireyOptions o;
+    o.b = b, o.cfl = cfl;
+    validate(o);
+    return o;
+}
+
+// Calls progress at most every 0.2 s (and never after a stop).
+class Throttle {
+public:
+    bool due()
+    {
+        const auto now = std::chrono::steady_clock::now();
+        if (now - last_ < std::chrono::milliseconds(200)) return false;
+        last_ = now;
+        return true;
+    }
+
+private:
+    std::chrono::steady_clock::time_point last_{};
+};
+
+}  // namespace
+
+void bindAbrasion(py::module_& m)
+{
+    py::class_<FireyFlow>(m, "FireyFlow",
+                          "Firey's abrasion law (section 3.1) as Gaussian-curvature flow of a level set. b: the rate\n"
+                          "constant, m^3/s (only shape against mass loss matters); times in s. Not thread-safe.")
+        .def(py::init([](const Grid& g, double b, double cfl) {
+                 return std::make_unique<FireyFlow>(*g.grid, flowOptions(b, cfl));
+             }),
+             py::arg("grid"), py::arg("b_m3_per_s") = 1.0, py::arg("cfl") = 0.4, "Starts from a deep copy of grid.")
+        .def(
+            "step",
+            [](FireyFlow& f, double maxDt) {
+                py::gil_scoped_release release;
+                return f.step(maxDt);
+            },
+            py::arg("max_dt_s") = std::numeric_limits<double>::infinity(), "One explicit step; returns the dt taken, s.")
+        .def(
+            "advance_to",
+            [](FireyFlow& f, double fraction, double tolerance) {
+                if (!(fraction >= 0 && fraction < 1)) throw Error("advance_to: mass loss " + num(fraction) + " is not in [0, 1)");
+                LongCall call;
+                call.run<void>([&] { f.advanceTo(fraction, tolerance, [&] { return !call.stopping(); }); });
+            },
+            py::arg("mass_loss"), py::arg("tolerance") = 1e-4,
+            "Step until the mass loss (a fraction, 0..1) is reached within tolerance. Releases the GIL;\n"
+            "Ctrl-C raises KeyboardInterrupt (the flow stays at its last whole step).")
+        .def("redistance", &FireyFlow::redistance)
+        .def_property_readonly("mass_loss", &FireyFlow::massLoss, "1 - V/V0 (a fraction)")
+        .def_property_readonly("time_s", &FireyFlow::time)
+        .def_property_readonly("steps", &FireyFlow::steps)
+        .def_property_readonly("redistancings", &FireyFlow::redistancings)
+        .def_property_readonly("volume_m3", &FireyFlow::volume, "Appendix integral of the current field")
+        .def_property_readonly("initial_volume_m3", &FireyFlow::initialVolume)
+        .def("snapshot", [](const FireyFlow& f) { return Grid{f.snapshot()}; }, "A deep copy of the current level set.");
+
+    py::class_<AbrasionLevel>(m, "AbrasionLevel", "One mass-loss level of abrade_to_levels.")
+        .def_readonly("target_pct", &AbrasionLevel::targetPct)
+        .def_readonly("mass_loss_pct", &AbrasionLevel::massLossPct, "measured after redistancing, %")
+        .def_readonly("time_s", &AbrasionLevel::time)
+        .def_readonly("steps", &AbrasionLevel::steps)
+        .def_property_readonly("grid", [](const AbrasionLevel& l) { return Grid{l.grid}; })
+        .def("__repr__", [](const AbrasionLevel& l) {
+            return "<lsgrain.AbrasionLevel " + levelName(l.targetPct) + ": " + num(l.massLossPct) + " %>";
+        });
+
+    m.def(
+        "abrade_to_levels",
+        [](const Grid& g, const std::vector<double>& levels, double tolerancePct, double b, double cfl,
+           const std::function<void(double, double, std::int64_t)>& progress) {
+            AbrasionOptions o;
+            o.levelsPct = levels, o.tolerancePct = tolerancePct, o.flow = flowOptions(b, cfl);
+            validateLevels(o.levelsPct);
+            LongCall call;
+            Throttle throttle;
+            return call.run<std::vector<AbrasionLevel>>([&] {
+                return abradeToLevels(*g.grid, o, [&](const FireyFlow& f) {
+                    if (progress && throttle.due()) call.call([&] { progress(f.massLoss(), f.time(), f.steps()); });
+                    return !call.stopping();
+                });
+            });
+        },
+        py::arg("grid"), py::arg("levels_pct") = std::vector<double>{2.5, 5, 10, 20, 30}, py::arg("tolerance_pct") = 0.01,
+        py::arg("b_m3_per_s") = 1.0, py::arg("cfl") = 0.4, py::arg("progress") = nullptr,
+        "Abrade a particle to each mass-loss level (%, increasing, in (0, 100)). Returns the fresh\n"
+        "particle (A00.0) then one AbrasionLevel per level, grids named A02.5 etc. progress(mass_loss,\n"
+        "time_s, steps), if given, is called at most every 0.2 s. Releases the GIL; Ctrl-C raises\n"
+        "KeyboardInterrupt.");
+
+    m.def(
+        "abrade_files",
+        [](const std::vector<std::string>& inputs, const std::string& outDir, const std::vector<double>& levels,
+           int resolution, double voxelSize, const std::string& units, const std::string& meshFormat, bool skipBad,
+           const std::function<void(const std::string&)>& progress) {
+            AbradeFilesOptions o;
+            o.abrasion.levelsPct = levels;
+            o.particle.resolution = resolution, o.particle.voxelSize = voxelSize;
+            o.load.units = parseLengthUnit(units);
+            o.meshFormat = meshFormat, o.skipBad = skipBad;
+            LongCall call;
+            Throttle throttle;
+            Callbacks cb;
+            cb.warn = call.warnings();
+            cb.stop = call.stopFlag();
+            if (progress) {
+                cb.status = [&](const std::string& s) {
+                    if (throttle.due()) call.call([&] { progress(s); });
+                };
+                cb.itemDone = [&](const std::string& s) { call.call([&] { progress(s); }); };
+            }
+            const AbradeFilesResult r = call.run<AbradeFilesResult>([&] { return abradeFiles(inputs, outDir, o, cb); });
+            py::list rows;
+            for (const AbrasionRow& row : r.rows) {
+                py::dict d = recordDict(row.shape);
+                d["particle"] = row.particle, d["target_pct"] = row.targetPct, d["mass_loss_pct"] = row.massLossPct;
+                d["time_s"] = row.time, d["steps"] = row.steps, d["b_m3_per_s"] = row.b;
+                rows.append(d);
+            }
+            py::dict out;
+            out["rows"] = rows, out["written"] = r.written, out["skipped"] = r.skipped;
+            return out;
+        },
+        py::arg("inputs"), py::arg("out_dir"), py::arg("levels_pct") = std::vector<double>{2.5, 5, 10, 20, 30},
+        py::arg("resolution") = 50, py::arg("voxel_size_m") = 0.0, py::arg("units") = "m", py::arg("mesh_format") = "stl",
+        py::arg("skip_bad") = false, py::arg("progress") = nullptr,
+        "What `lsgrain abrade` does: every input (mesh or .vdb) abraded to every level and written to\n"
+        "out_dir (VDB, one mesh per level, abrasion.csv/json), all or nothing. Returns {'rows': [dict\n"
+        "per particle and level], 'written': [stems], 'skipped': ['FILE: problem']}. progress(str) is\n"
+        "called with status lines. Releases the GIL; Ctrl-C raises KeyboardInterrupt and writes nothing.");
+}
+
+}  // namespace lsgrain::python

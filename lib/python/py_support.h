@@ -1,0 +1,107 @@
+// Shared pieces of the Python module (docs/python.md): how long calls run, how warnings and
+// progress reach Python, and the one grid type the bindings pass around.
+//
+// Long calls (FireyFlow.advance_to, abrade_to_levels, abrade_files) run on a worker thread with
+// the GIL released. The calling thread wakes every 50 ms, takes the GIL and runs Python's signal
+// handlers: Ctrl-C (KeyboardInterrupt) or an exception from a progress callback asks the work to
+// stop through its stop flag, and is raised once the work has ended (it leaves no partial files:
+// the library's batch rule). Warnings go to Python's `warnings` module.
+#pragma once
+#include "lsgrain/error.h"
+#include "lsgrain/shape/shape_record.h"
+
+#include <pybind11/pybind11.h>
+
+#include <openvdb/openvdb.h>
+
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <future>
+#include <memory>
+#include <optional>
+#include <thread>
+
+namespace lsgrain::python {
+
+namespace py = pybind11;
+
+/// A level-set grid in Python (lsgrain.Grid): shared, never copied behind the user's back.
+struct Grid {
+    openvdb::FloatGrid::Ptr grid;
+};
+
+/// The state one long call shares between its worker thread and Python.
+class LongCall {
+public:
+    /// True once Python asked to stop (Ctrl-C, or an exception in a callback).
+    bool stopping() const { return stop_.load(); }
+    std::function<bool()> stopFlag() const { return [this] { return stopping(); }; }
+
+    /// Runs `f` (a Python call) under the GIL from any thread; an exception stops the work.
+    void call(const std::function<void()>& f)
+    {
+        if (stopping()) return;
+        py::gil_scoped_acquire gil;
+        try {
+            f();
+        } catch (py::error_already_set& e) {
+            keep(std::move(e));
+        }
+    }
+    /// Warnings as Python UserWarnings (an error if the user's filters make them errors).
+    WarningSink warnings()
+    {
+        return [this](const std::string& m) {
+            call([&] {
+                if (PyErr_WarnEx(PyExc_UserWarning, m.c_str(), 1) != 0) throw py::error_already_set();
+            });
+        };
+    }
+
+    /// Raises what a callback or warning raised during a call made on this thread (no run()).
+    void check()
+    {
+        if (!error_) return;
+        py::error_already_set e = std::move(*error_);
+        error_.reset();
+        throw e;
+    }
+
+    /// Runs work() on a worker thread with the GIL released (see the header comment).
+    template <class R>
+    R run(const std::function<R()>& work)
+    {
+        std::packaged_task<R()> task(work);
+        std::future<R> result = task.get_future();
+        {
+            py::gil_scoped_release release;
+            std::thread worker(std::move(task));
+            while (result.wait_for(std::chrono::milliseconds(50)) != std::future_status::ready) {
+                py::gil_scoped_acquire gil;
+                if (!stopping() && PyErr_CheckSignals() != 0) keep(py::error_already_set());
+            }
+            worker.join();
+        }
+        check();  // KeyboardInterrupt or the callback's exception, not the library's Interrupted
+        return result.get();  // the work's own exception (lsgrain.Error) or its value
+    }
+
+private:
+    void keep(py::error_already_set&& e)  // with the GIL held
+    {
+        if (!error_) error_.emplace(std::move(e));
+        stop_ = true;
+    }
+    std::atomic<bool> stop_{false};
+    std::optional<py::error_already_set> error_;
+};
+
+/// A shape record's fields as a dict, units in the keys (module.cpp).
+py::dict recordDict(const lsgrain::ShapeRecord& r);
+
+void bindMesh(py::module_& m);
+void bindGrid(py::module_& m);
+void bindAbrasion(py::module_& m);
+
+}  // namespace lsgrain::python

@@ -1,0 +1,236 @@
+"""The Python module against the C++ library and the CLI on the same inputs (docs/python.md).
+
+Run by ctest (tests/CMakeLists.txt) with PYTHONPATH at the built module and LSGRAIN_CLI at the
+lsgrain executable; `pytest tests/python` by hand with the same two variables.
+"""
+import csv
+import os
+import subprocess
+import sys
+import threading
+import time
+import _thread
+import warnings
+
+import numpy as np
+import pytest
+
+import lsgrain
+
+SOURCE = os.environ.get("LSGRAIN_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+CLI = os.environ.get("LSGRAIN_CLI", "lsgrain")
+ASSET = os.path.join(SOURCE, "assets", "particles", "ballast_000.stl")
+
+
+def cli(*args, check=True):
+    r = subprocess.run([CLI, *args], capture_output=True, text=True)
+    if check and r.returncode != 0:
+        raise AssertionError(r.stderr)
+    return r
+
+
+def cli_error(*args):
+    """The CLI's one-line error message, without the 'lsgrain: error: ' prefix."""
+    r = cli(*args, check=False)
+    assert r.returncode == 1, r.stderr
+    line = [l for l in r.stderr.splitlines() if l.startswith("lsgrain: error: ")][-1]
+    return line[len("lsgrain: error: "):]
+
+
+def printed(x):
+    """A number as the CLI's CSV prints it (10 significant digits)."""
+    return float("%.10g" % x)
+
+
+def icosphere(level, radius):
+    """An icosphere (unit icosahedron subdivided `level` times, projected to the sphere)."""
+    t = (1 + 5 ** 0.5) / 2
+    v = [(-1, t, 0), (1, t, 0), (-1, -t, 0), (1, -t, 0), (0, -1, t), (0, 1, t),
+         (0, -1, -t), (0, 1, -t), (t, 0, -1), (t, 0, 1), (-t, 0, -1), (-t, 0, 1)]
+    f = [(0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11), (1, 5, 9), (5, 11, 4), (11, 10, 2),
+         (10, 7, 6), (7, 1, 8), (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8), (3, 8, 9), (4, 9, 5),
+         (2, 4, 11), (6, 2, 10), (8, 6, 7), (9, 8, 1)]
+    v = [np.array(p, float) / np.linalg.norm(p) for p in v]
+    for _ in range(level):
+        mid, g = {}, []
+
+        def m(a, b):
+            k = (min(a, b), max(a, b))
+            if k not in mid:
+                p = v[a] + v[b]
+                v.append(p / np.linalg.norm(p))
+                mid[k] = len(v) - 1
+            return mid[k]
+
+        for a, b, c in f:
+            ab, bc, ca = m(a, b), m(b, c), m(c, a)
+            g += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
+        f = g
+    return lsgrain.Mesh(np.array(v) * radius, np.array(f))
+
+
+def test_shape_indices_equal_the_cli_csv(tmp_path):
+    out = tmp_path / "shape.csv"
+    cli("shape", ASSET, "--csv", str(out))
+    row = next(csv.DictReader(open(out)))
+    r = lsgrain.measure_mesh_file(ASSET)
+    d = r.to_dict()
+    # Same code, same input: equal to the 10 digits the CSV prints.
+    pairs = {"volume_m3": "volume_m3", "mass_kg": "mass_kg", "deq_m": "deq_m", "L_m": "L_m", "I_m": "I_m",
+             "S_m": "S_m", "flakiness_F": "flakiness", "elongation_E": "elongation", "alpha_p_deg": "alpha_p_deg",
+             "area_m2": "area_m2", "sphericity": "sphericity", "voxel_m": "voxel_size_m"}
+    for col, key in pairs.items():
+        assert float(row[col]) == printed(d[key]), col
+    assert row["zingg"] == r.zingg
+    assert [float(row["I%d_kg_m2" % i]) for i in (1, 2, 3)] == [printed(x) for x in r.principal_moments_kg_m2]
+
+
+def test_apss_mean_curvature_of_a_sphere_is_2_over_r():
+    R = 0.04
+    k1, k2 = lsgrain.apss_curvatures(icosphere(4, R))
+    err = (k1 + k2) * R / 2 - 1
+    # The C++ test's tolerances (tests/test_apss.cpp): median within 1 %, every vertex within 2 %.
+    assert abs(np.median(err)) < 0.01
+    assert np.abs(err).max() < 0.02
+    assert len(k1) == 2562 and np.all(k1 >= k2)
+
+
+def test_mesh_arrays_and_a_particle_from_them():
+    R = 0.02
+    m, report = lsgrain.clean_mesh(icosphere(3, R))
+    assert m.vertices.shape == (642, 3) and m.triangles.shape == (1280, 3)
+    # The inscribed polyhedron's volume, computed here: sum over faces of det / 6.
+    v, t = m.vertices, m.triangles
+    vol = np.einsum("ij,ij->i", v[t[:, 0]], np.cross(v[t[:, 1]], v[t[:, 2]])).sum() / 6
+    assert m.volume_m3 == pytest.approx(vol, rel=1e-12)
+    assert report["volume_m3"] == pytest.approx(vol, rel=1e-12)
+    g = lsgrain.make_particle(m, resolution=40, name="ball")
+    rec = lsgrain.measure(g)
+    assert rec.name == "ball"
+    # The level set of the polyhedron holds its volume within 1 % at 40 voxels per D_eq.
+    assert rec.volume_m3 == pytest.approx(vol, rel=0.01)
+    # The voxel is the mesh's D_eq = (6 V / pi)^(1/3) over the resolution.
+    assert g.voxel_size_m == pytest.approx((6 * vol / np.pi) ** (1 / 3) / 40, rel=1e-12)
+
+
+def test_grid_arrays_and_vdb_round_trip(tmp_path):
+    g = lsgrain.make_particle(ASSET, resolution=20)
+    ijk, values = g.active_voxels()
+    assert ijk.shape == (g.active_voxel_count, 3) and values.dtype == np.float32
+    assert np.all(np.abs(values) <= g.background_m * (1 + 1e-6))  # a narrow band
+    lo, hi = g.index_bbox
+    dense = g.dense(lo, hi)
+    assert dense.shape == tuple(h - l + 1 for l, h in zip(lo, hi))
+    # Every active voxel's value sits at its place in the dense copy.
+    np.testing.assert_array_equal(dense[ijk[:, 0] - lo[0], ijk[:, 1] - lo[1], ijk[:, 2] - lo[2]], values)
+    path = str(tmp_path / "p.vdb")
+    lsgrain.write_vdb(path, [g])
+    back = lsgrain.read_vdb(path)
+    assert [b.name for b in back] == ["ballast_000"]
+    ijk2, values2 = back[0].active_voxels()
+    np.testing.assert_array_equal(ijk2, ijk)
+    np.testing.assert_array_equal(values2, values)
+    assert back[0].metadata["lsgrain_resolution"] == 20
+
+
+def test_firey_flow_and_abrade_to_levels_equal_the_cli(tmp_path):
+    cli("abrade", ASSET, "-N", "20", "--levels", "10", "-o", str(tmp_path / "cli"))
+    rows = {r["level_pct"]: r for r in csv.DictReader(open(tmp_path / "cli" / "abrasion.csv"))}
+    row = rows[[k for k in rows if float(k) == 10][0]]
+    g = lsgrain.make_particle(ASSET, resolution=20)
+    levels = lsgrain.abrade_to_levels(g, [10])
+    assert [l.target_pct for l in levels] == [0, 10]
+    assert printed(levels[1].mass_loss_pct) == float(row["mass_loss_pct"])
+    assert printed(levels[1].time_s) == float(row["flow_time_s"])
+    assert levels[1].steps == int(row["steps"])
+    assert printed(lsgrain.measure(levels[1].grid).alpha_p_deg) == float(row["alpha_p_deg"])
+    # FireyFlow stepped from Python takes the same steps to the same time (abrade's tolerance 0.01 %).
+    f = lsgrain.FireyFlow(g)
+    f.advance_to(0.10, 1e-4)
+    assert f.steps == levels[1].steps
+    assert f.time_s == levels[1].time_s
+    assert abs(f.mass_loss - 0.10) <= 1e-4
+
+
+def test_the_gil_is_released_during_abrasion():
+    g = lsgrain.make_particle(ASSET, resolution=30)
+    ticks = [0]
+    done = threading.Event()
+
+    def count():
+        while not done.is_set():
+            ticks[0] += 1
+            time.sleep(0.001)
+
+    t = threading.Thread(target=count)
+    t.start()
+    t0 = time.time()
+    lsgrain.abrade_to_levels(g, [20])
+    elapsed = time.time() - t0
+    done.set()
+    t.join()
+    # Holding the GIL, the counter would not move during the call; released, it ticks about every
+    # 1 ms (sleep granularity and 2 busy cores: at least a tenth of that).
+    print("abrasion %.2f s, %d ticks" % (elapsed, ticks[0]))
+    assert elapsed > 0.2 and ticks[0] > 0.1 * elapsed * 1000
+
+
+def test_ctrl_c_stops_abrade_files_and_writes_nothing(tmp_path):
+    out = tmp_path / "out"
+    inputs = [os.path.join(SOURCE, "assets", "particles", "ballast_%03d.stl" % i) for i in range(3)]
+    timer = threading.Timer(1.0, _thread.interrupt_main)  # as Ctrl-C: SIGINT's flag, main thread
+    timer.start()
+    t0 = time.time()
+    with pytest.raises(KeyboardInterrupt):
+        lsgrain.abrade_files(inputs, str(out), levels_pct=[10, 20, 30], resolution=30)
+    timer.cancel()
+    assert time.time() - t0 < 30  # stopped, not run to the end
+    assert not out.exists() or not any(out.iterdir())
+
+
+def test_progress_callback_and_its_exception_stops_the_call():
+    g = lsgrain.make_particle(ASSET, resolution=20)
+    seen = []
+    lsgrain.abrade_to_levels(g, [5], progress=lambda loss, t, steps: seen.append(loss))
+    assert seen and all(0 <= x <= 0.0501 for x in seen)
+
+    def boom(loss, t, steps):
+        raise ValueError("stop here")
+
+    with pytest.raises(ValueError, match="stop here"):
+        lsgrain.abrade_to_levels(g, [30], progress=boom)
+
+
+def test_bad_input_raises_lsgrain_error_with_the_cli_message(tmp_path):
+    missing = str(tmp_path / "missing.stl")
+    with pytest.raises(lsgrain.Error) as e:
+        lsgrain.measure_mesh_file(missing)
+    assert str(e.value) == cli_error("shape", missing)
+    assert isinstance(e.value, RuntimeError)
+    with pytest.raises(lsgrain.Error) as e:
+        lsgrain.abrade_to_levels(lsgrain.make_particle(ASSET, resolution=20), [150])
+    assert str(e.value) == cli_error("abrade", ASSET, "--levels", "150", "-o", str(tmp_path / "x"))
+    with pytest.raises(lsgrain.Error, match="not finite"):
+        lsgrain.Mesh(np.array([[0, 0, 0], [1, 0, 0], [np.nan, 1, 0]]), np.array([[0, 1, 2]]))
+    with pytest.raises(lsgrain.Error, match="names vertex 7"):
+        lsgrain.Mesh(np.zeros((3, 3)), np.array([[0, 1, 7]]))
+
+
+def test_warnings_go_to_python_warnings():
+    soup = icosphere(2, 0.02)
+    flipped = lsgrain.Mesh(soup.vertices, soup.triangles[:, ::-1].copy())
+    with warnings.catch_warnings(record=True) as w:
+        warnings.simplefilter("always")
+        m, report = lsgrain.clean_mesh(flipped, name="flipped")
+    assert report["inside_out_flipped"]
+    assert any("flipped" in str(x.message) for x in w)
+    assert m.volume_m3 > 0
+
+
+def test_quickstart_example_runs(tmp_path):
+    env = dict(os.environ, MPLBACKEND="Agg")
+    r = subprocess.run([sys.executable, os.path.join(SOURCE, "docs", "examples", "quickstart.py"), str(tmp_path)],
+                       capture_output=True, text=True, env=env)
+    assert r.returncode == 0, r.stderr
+    png = tmp_path / "alpha_p_vs_mass_loss.png"
+    assert png.exists() and png.stat().st_size > 10000
