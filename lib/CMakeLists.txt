@@ -38,6 +38,8 @@ add_library(lsgrain
   lsgrain/asperity/apss_curvature.cpp
   lsgrain/study/shape_study.cpp
   lsgrain/study/study_outputs.cpp
+  lsgrain/study/study_files.cpp
+  lsgrain/for_each_input.cpp
   lsgrain/study/grading.cpp
   lsgrain/study/triaxial_study_config.cpp
   lsgrain/study/triaxial_study.cpp
@@ -58,6 +60,7 @@ add_library(lsgrain
   lsgrain/triaxial/triaxial_config.cpp
   lsgrain/triaxial/shape_library.cpp
   lsgrain/triaxial/triaxial_run.cpp
+  lsgrain/triaxial/triaxial_result.cpp
   lsgrain/triaxial/checkpoint_guard.cpp lsgrain/triaxial/run_estimate.cpp lsgrain/triaxial/triaxial_specimen.cpp
   lsgrain/io/vtp_file.cpp
   lsgrain/generate/superellipsoid.cpp
@@ -94,5 +97,7 @@ install(TARGETS lsgrain EXPORT lsgrainTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY lsgrain DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+# io/shape_json.h is internal (it includes nlohmann-json, which the library links privately).
+install(DIRECTORY lsgrain DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h"
+        PATTERN "shape_json.h" EXCLUDE)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/lsgrain/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lsgrain)

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -52,7 +53,7 @@ TEST_CASE("study outputs: tables, meshes and size distribution", "[study]")
     }
     const fs::path dir = fs::temp_directory_path() / "lsgrain_test_study";
     fs::remove_all(dir);
-    lsgrain::writeStudyOutputs(dir.string(), studies, {{"test", true}});
+    lsgrain::writeStudyOutputs(dir.string(), studies, nlohmann::json{{"test", true}}.dump(1) + "\n");
     for (const char* f : {"study.csv", "study.json", "ra_histograms.csv", "psd.csv", "settings.json", "meshes/small_A10.0.ply",
                           "meshes/large_A00.0.ply"})
         CHECK(fs::exists(dir / f));

@@ -3,6 +3,7 @@
 #include "commands.h"
 #include "terminal.h"
 
+#include "lsgrain/critical_state.h"
 #include "lsgrain/error.h"
 #include "lsgrain/triaxial/triaxial_config.h"
 #include "lsgrain/triaxial/triaxial_run.h"
@@ -10,8 +11,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <nlohmann/json.hpp>
 
 namespace lsgrain::cli {
 namespace {
@@ -49,13 +48,10 @@ void runTriaxial(const std::string& config, const std::string& out, bool resume)
     if (!done) throw Error("interrupted at step " + std::to_string(run.status().steps) + ": checkpoint written, continue with --resume");
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double n = double(run.simulation().bodies().size()), steps = double(run.status().steps - steps0);
-    std::ifstream sf(out + "/summary.json");
-    const nlohmann::json sj = nlohmann::json::parse(sf);
-    const nlohmann::json cs = sj.value("critical_state", nlohmann::json::object());
-    std::printf("triaxial: e0 %.4f, phi_peak %.2f deg, phi_c %s deg, e_c %s (critical state: mean over eps1 >= 0.4)\n",
-                sj.value("e0", 0.0), sj.value("phi_peak_deg", 0.0),
-                cs.contains("phi_c_deg") ? std::to_string(double(cs["phi_c_deg"])).c_str() : "- (not reached)",
-                cs.contains("e_c") ? std::to_string(double(cs["e_c"])).c_str() : "-");
+    const TriaxialResult r = run.result();
+    std::printf("triaxial: e0 %.4f, phi_peak %.2f deg, phi_c %s deg, e_c %s (critical state: mean over eps1 >= %g)\n", r.e0,
+                r.phiPeakDeg, r.critical() ? std::to_string(r.phiCDeg).c_str() : "- (not reached)",
+                r.critical() ? std::to_string(r.eC).c_str() : "-", kCriticalStateStrain);
     std::printf("triaxial: done at step %ld (%.0f steps this session in %.1f s: %.0f particle-steps/s with %zu particles); "
                 "%s/summary.json, %s/timeseries.csv\n",
                 run.status().steps, steps, wall, wall > 0 ? n * steps / wall : 0.0, run.simulation().bodies().size(), out.c_str(), out.c_str());

@@ -10,7 +10,7 @@ find_package(Python COMPONENTS Interpreter Development.Module REQUIRED)
 find_package(pybind11 CONFIG REQUIRED)
 set(LSGRAIN_PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE INTERNAL "the Python the module is built for (tests)")
 
-pybind11_add_module(lsgrain_python MODULE NO_EXTRAS module.cpp grid.cpp abrasion.cpp)
+pybind11_add_module(lsgrain_python MODULE NO_EXTRAS module.cpp grid.cpp abrasion.cpp triaxial.cpp)
 set_target_properties(lsgrain_python PROPERTIES OUTPUT_NAME lsgrain
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_link_libraries(lsgrain_python PRIVATE lsgrain::lsgrain)

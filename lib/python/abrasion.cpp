@@ -6,6 +6,9 @@
 #include "lsgrain/abrasion/abrade_levels.h"
 #include "lsgrain/abrasion/firey_flow.h"
 #include "lsgrain/mesh/units.h"
+#include "lsgrain/study/study_files.h"
+
+#include <pybind11/numpy.h>
 
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
@@ -39,6 +42,8 @@ private:
 };
 
 }  // namespace
+
+void bindStudy(py::module_& m);
 
 void bindAbrasion(py::module_& m)
 {
@@ -108,6 +113,8 @@ void bindAbrasion(py::module_& m)
         "time_s, steps), if given, is called at most every 0.2 s. Releases the GIL; Ctrl-C raises\n"
         "KeyboardInterrupt.");
 
+    bindStudy(m);
+
     m.def(
         "abrade_files",
         [](const std::vector<std::string>& inputs, const std::string& outDir, const std::vector<double>& levels,
@@ -148,6 +155,69 @@ void bindAbrasion(py::module_& m)
         "out_dir (VDB, one mesh per level, abrasion.csv/json), all or nothing. Returns {'rows': [dict\n"
         "per particle and level], 'written': [stems], 'skipped': ['FILE: problem']}. progress(str) is\n"
         "called with status lines. Releases the GIL; Ctrl-C raises KeyboardInterrupt and writes nothing.");
+}
+
+void bindStudy(py::module_& m)
+{
+    py::class_<StudyLevel>(m, "StudyLevel", "One level of study_particle: shape, asperity radii and the surface.")
+        .def_readonly("target_pct", &StudyLevel::targetPct)
+        .def_readonly("mass_loss_pct", &StudyLevel::massLossPct)
+        .def_readonly("shape", &StudyLevel::shape, "the ShapeRecord of this level")
+        .def_readonly("concave_fraction", &StudyLevel::concaveFraction, "of the vertices with a defined curvature")
+        .def_readonly("ra_p10_m", &StudyLevel::raP10)
+        .def_readonly("ra_p50_m", &StudyLevel::raP50)
+        .def_readonly("ra_p90_m", &StudyLevel::raP90)
+        .def_property_readonly("ra_histogram", [](const StudyLevel& l) {
+            return py::array_t<double>(py::ssize_t(l.raHistogram.size()), l.raHistogram.data());
+        }, "fraction of convex vertices per ra_bin_edges_m() bin (a copy)")
+        .def_readonly("surface", &StudyLevel::surface, "the zero iso-surface (Mesh, m)")
+        .def_property_readonly("curvature", [](const StudyLevel& l) {
+            return py::array_t<double>(py::ssize_t(l.curvature.size()), l.curvature.data());
+        }, "k1 + k2 per surface vertex, 1/m (NaN: undefined; a copy)");
+    m.def("ra_bin_edges_m", &raBinEdges, "The r_a histogram's bin edges, m (log-spaced, 10 per decade).");
+
+    m.def(
+        "study_particle",
+        [](const Grid& g, const std::vector<double>& levels, double filterScale, double density) {
+            StudyOptions o;
+            o.abrasion.levelsPct = levels, o.apss.filterScale = filterScale, o.density = density;
+            validateLevels(o.abrasion.levelsPct);
+            validate(o.apss);
+            LongCall call;
+            ParticleStudy s = call.run<ParticleStudy>([&] {
+                return studyParticle(*g.grid, o, [&](const FireyFlow&) { return !call.stopping(); });
+            });
+            return s.levels;
+        },
+        py::arg("grid"), py::arg("levels_pct") = std::vector<double>{2.5, 5, 10, 20, 30}, py::arg("filter_scale") = 10.0,
+        py::arg("density_kg_m3") = 2700.0,
+        "The shape study of one particle (what `lsgrain study shapes` does per file): abrade to each\n"
+        "level and measure the shape and the APSS asperity radii there. Returns [StudyLevel], fresh first.\n"
+        "Releases the GIL; Ctrl-C raises KeyboardInterrupt.");
+
+    m.def(
+        "study_shapes",
+        [](const std::vector<std::string>& inputs, const std::string& outDir, const std::vector<double>& levels,
+           int resolution, const std::string& units, const std::string& grading, const std::function<void(const std::string&)>& progress) {
+            StudyFilesOptions o;
+            o.study.abrasion.levelsPct = levels;
+            o.particle.resolution = resolution;
+            o.load.units = parseLengthUnit(units);
+            o.gradingFile = grading;
+            LongCall call;
+            Throttle throttle;
+            Callbacks cb;
+            cb.warn = call.warnings();
+            cb.stop = call.stopFlag();
+            if (progress) cb.status = [&](const std::string& s) {
+                if (throttle.due()) call.call([&] { progress(s); });
+            };
+            return call.run<StudyFilesResult>([&] { return studyFiles(inputs, outDir, o, cb); }).inputs;
+        },
+        py::arg("inputs"), py::arg("out_dir"), py::arg("levels_pct") = std::vector<double>{2.5, 5, 10, 20, 30},
+        py::arg("resolution") = 50, py::arg("units") = "m", py::arg("grading") = "", py::arg("progress") = nullptr,
+        "What `lsgrain study shapes` does: the study tables, meshes and settings.json in out_dir, all\n"
+        "or nothing. Returns the files studied (folders expanded).");
 }
 
 }  // namespace lsgrain::python

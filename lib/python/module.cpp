@@ -1,5 +1,6 @@
 // The lsgrain Python module (docs/python.md): errors, meshes, APSS curvatures and shape records.
-// Grids, VDB files, particles and measurement are in grid.cpp; abrasion in abrasion.cpp.
+// Grids, VDB files, particles and measurement are in grid.cpp; abrasion in abrasion.cpp; triaxial
+// runs in triaxial.cpp.
 #include "py_support.h"
 
 #include "lsgrain/asperity/apss_curvature.h"
@@ -200,4 +201,5 @@ PYBIND11_MODULE(lsgrain, m)
     lsgrain::python::bindMesh(m);
     lsgrain::python::bindGrid(m);
     lsgrain::python::bindAbrasion(m);
+    lsgrain::python::bindTriaxial(m);
 }

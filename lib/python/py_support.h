@@ -103,5 +103,6 @@ py::dict recordDict(const lsgrain::ShapeRecord& r);
 void bindMesh(py::module_& m);
 void bindGrid(py::module_& m);
 void bindAbrasion(py::module_& m);
+void bindTriaxial(py::module_& m);
 
 }  // namespace lsgrain::python

@@ -178,14 +178,23 @@ def test_the_gil_is_released_during_abrasion():
 def test_ctrl_c_stops_abrade_files_and_writes_nothing(tmp_path):
     out = tmp_path / "out"
     inputs = [os.path.join(SOURCE, "assets", "particles", "ballast_%03d.stl" % i) for i in range(3)]
-    timer = threading.Timer(1.0, _thread.interrupt_main)  # as Ctrl-C: SIGINT's flag, main thread
-    timer.start()
+    # Ctrl-C as the terminal sends it (SIGINT's flag, handled in the main thread), raised from the
+    # first progress report: the batch is under way, far from its end (seconds at N = 50).
+    sent = []
+
+    def interrupt(status):
+        if not sent:
+            sent.append(time.time())
+            _thread.interrupt_main()
+
     t0 = time.time()
     with pytest.raises(KeyboardInterrupt):
-        lsgrain.abrade_files(inputs, str(out), levels_pct=[10, 20, 30], resolution=30)
-    timer.cancel()
-    assert time.time() - t0 < 30  # stopped, not run to the end
+        lsgrain.abrade_files(inputs, str(out), levels_pct=[10, 20, 30], resolution=50, progress=interrupt)
+    assert sent and time.time() - sent[0] < 5  # stopped within a few steps, not run to the end
     assert not out.exists() or not any(out.iterdir())
+    # The same batch uninterrupted writes its files (so the check above could fail).
+    lsgrain.abrade_files(inputs[:1], str(out), levels_pct=[10], resolution=20)
+    assert (out / "abrasion.csv").exists()
 
 
 def test_progress_callback_and_its_exception_stops_the_call():
@@ -234,3 +243,58 @@ def test_quickstart_example_runs(tmp_path):
     assert r.returncode == 0, r.stderr
     png = tmp_path / "alpha_p_vs_mass_loss.png"
     assert png.exists() and png.stat().st_size > 10000
+
+
+def tiny_triaxial_config(tmp_path, axial_strain=0.1):
+    shapes = [os.path.join(SOURCE, "assets", "particles", "ballast_%03d.stl" % i) for i in (0, 1)]
+    text = ('[shapes]\nfiles = [%s]\ncopies = 4\nnodes = 300\nresolution = 20\n' % ", ".join('"%s"' % s for s in shapes) +
+            '[contact]\nmode = "deepest"\nkn = 4e6\nks = 4e6\nrestitution = 0.5\nfriction = 0.5\n'
+            '[specimen]\nsolid_fraction = 0.04\nseed = 1\n'
+            '[isotropic]\nstress = 1e5\ntolerance = 0.02\nkinetic_ratio = 1e-8\nmax_steps = 400000\n'
+            '[shear]\nstrain_rate = 0.2\naxial_strain = %g\n[servo]\nalpha = 0.05\nmax_speed = 0.2\n'
+            '[integration]\ntime_step_factor = 0.2\nlocal_damping = 0.3\ndensity_scaling = 100.0\n'
+            '[output]\nevery = 500\ncheckpoint_every = 2000\ncontacts_every = 2000\n' % axial_strain)
+    path = tmp_path / "tiny.toml"
+    path.write_text(text)
+    return str(path)
+
+
+def test_a_triaxial_run_from_python_writes_what_the_cli_writes(tmp_path):
+    config = tiny_triaxial_config(tmp_path)
+    cli("triaxial", config, "--out", str(tmp_path / "cli"))
+    stages = []
+    r = lsgrain.triaxial(config, str(tmp_path / "py"), progress=lambda stage, steps, eps1, p: stages.append(stage))
+    assert r.stage == 2 and r.particles == 8 and stages and stages[-1] >= 1
+    compared = 0
+    for root, _, files in os.walk(tmp_path / "cli"):
+        for f in files:
+            if f == "checkpoint.bin":  # holds struct padding bytes (raw Body/RunState records): not compared
+                continue
+            compared += 1
+            a = os.path.join(root, f)
+            b = a.replace(str(tmp_path / "cli"), str(tmp_path / "py"))
+            assert open(a, "rb").read() == open(b, "rb").read(), a  # same engine, same bytes
+    assert compared >= 8  # timeseries, micro, summary, contacts, vtk
+    summary = __import__("json").load(open(tmp_path / "py" / "summary.json"))
+    assert r.to_dict() == summary
+    ts = lsgrain.read_timeseries(str(tmp_path / "py"))
+    assert ts["eps1"][-1] >= 0.1 and len(ts["eps1"]) == len(ts["q_over_p"]) > 3
+    # The result's e0 is the void ratio of the row that ended compression (stage 0 -> 1).
+    assert r.e0 == pytest.approx(ts["void_ratio"][np.argmax(ts["stage"] >= 1) - 1], rel=1e-5)
+    a = lsgrain.analyze(str(tmp_path / "py"), vtk=False)
+    assert a["snapshots"] >= 2 and os.path.exists(os.path.join(a["out"], "summary.json"))
+
+
+def test_study_shapes_and_study_particle_equal_the_cli(tmp_path):
+    inputs = [os.path.join(SOURCE, "assets", "particles", "ballast_%03d.stl" % i) for i in (0, 1)]
+    cli("study", "shapes", *inputs, "--levels", "10", "-N", "20", "-o", str(tmp_path / "cli"))
+    studied = lsgrain.study_shapes(inputs, str(tmp_path / "py"), levels_pct=[10], resolution=20)
+    assert studied == inputs
+    for f in ("study.csv", "study.json", "ra_histograms.csv", "psd.csv", "settings.json"):
+        assert (tmp_path / "cli" / f).read_bytes() == (tmp_path / "py" / f).read_bytes(), f
+    levels = lsgrain.study_particle(lsgrain.make_particle(inputs[0], resolution=20), [10])
+    row = [r for r in csv.DictReader(open(tmp_path / "cli" / "study.csv")) if r["particle"] == "ballast_000"][-1]
+    assert printed(levels[1].mass_loss_pct) == float(row["mass_loss_pct"])
+    assert printed(levels[1].shape.alpha_p_deg) == float(row["alpha_p_deg"])
+    assert len(levels[1].curvature) == len(levels[1].surface.vertices)
+    assert len(levels[1].ra_histogram) == len(lsgrain.ra_bin_edges_m()) - 1

@@ -1,6 +1,7 @@
 #include "lsgrain/abrasion/abrade_files.h"
 
 #include "lsgrain/abrasion/write_abrasion.h"
+#include "lsgrain/for_each_input.h"
 #include "lsgrain/io/staging_folder.h"
 #include "lsgrain/io/vdb_file.h"
 #include "lsgrain/particle.h"
@@ -8,7 +9,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
-#include <tbb/parallel_for.h>
 
 namespace fs = std::filesystem;
 
@@ -62,29 +62,18 @@ AbradeFilesResult abradeFiles(const std::vector<std::string>& in, const std::str
     checkBatch(in, outDir, o);
     StagingFolder stage(outDir);
     std::vector<std::vector<AbrasionRow>> rows(in.size());
-    std::vector<std::string> errors(in.size());
     const double last = o.abrasion.levelsPct.back();
-    tbb::parallel_for(std::size_t(0), in.size(), [&](std::size_t i) {
-        const std::string stem = fs::path(in[i]).stem().string();
-        try {
-            if (cb.stopping()) return;
-            const auto grid = loadParticle(in[i], o, cb.warn);
-            const auto levels = abradeToLevels(*grid, o.abrasion, [&](const FireyFlow& f) {
-                char buf[160];
-                std::snprintf(buf, sizeof buf, "%s: %.2f %% of %.1f %% mass loss, step %lld", stem.c_str(), 100.0 * f.massLoss(), last,
-                              (long long)f.steps());
-                cb.show(buf);
-                return !cb.stopping();
-            });
-            if (cb.stopping()) return;
-            rows[i] = writeAbrasionOutputs(stage.path(), stem, levels, o.meshFormat, o.particle.density);
-        } catch (const Error& e) {
-            const std::string msg = e.what();
-            errors[i] = msg.rfind(in[i], 0) == 0 ? msg : in[i] + ": " + msg;
-        } catch (const std::bad_alloc&) {
-            errors[i] = in[i] + ": out of memory while abrading (lower the resolution)";
-        }
-        cb.done(stem);
+    const std::vector<std::string> errors = forEachInput(in, cb, "abrading", [&](std::size_t i, const std::string& stem) {
+        const auto grid = loadParticle(in[i], o, cb.warn);
+        const auto levels = abradeToLevels(*grid, o.abrasion, [&](const FireyFlow& f) {
+            char buf[160];
+            std::snprintf(buf, sizeof buf, "%s: %.2f %% of %.1f %% mass loss, step %lld", stem.c_str(), 100.0 * f.massLoss(), last,
+                          (long long)f.steps());
+            cb.show(buf);
+            return !cb.stopping();
+        });
+        if (cb.stopping()) return;
+        rows[i] = writeAbrasionOutputs(stage.path(), stem, levels, o.meshFormat, o.particle.density);
     });
     if (cb.stopping()) throw Interrupted("interrupted: nothing written");
     AbradeFilesResult r;

@@ -1,5 +1,5 @@
 // shapeRecordJson: one particle's measures as a JSON object, units in the keys (shared by the
-// shape and abrasion tables).
+// shape and abrasion tables). Internal: not installed (it includes nlohmann-json).
 #pragma once
 #include "lsgrain/shape/shape_record.h"
 

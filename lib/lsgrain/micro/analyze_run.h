@@ -8,6 +8,7 @@
 //   summary.json           critical-state means (stage 1, eps1 >= critStrain) of every measure
 //   force_chains_STEP.vtp  (+ force_chains.pvd) segments centroid -> contact point (Fig. 16)
 #pragma once
+#include "lsgrain/critical_state.h"
 #include <functional>
 #include <string>
 
@@ -16,7 +17,7 @@ namespace lsgrain {
 struct AnalyzeOptions {
     std::string out;           ///< "" = RUN/analysis
     bool vtk = true;           ///< force-chain .vtp files
-    double critStrain = 0.4;   ///< critical state: mean over eps1 >= this (issue 6's definition)
+    double critStrain = kCriticalStateStrain;  ///< critical state: mean over eps1 >= this (as the run's summary)
 };
 
 struct AnalyzeResult {

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <nlohmann/json.hpp>
 
 namespace fs = std::filesystem;
 
@@ -26,7 +27,7 @@ std::string cell(double v)
 
 }  // namespace
 
-void writeStudyOutputs(const std::string& dir, const std::vector<ParticleStudy>& studies, const nlohmann::json& settings)
+void writeStudyOutputs(const std::string& dir, const std::vector<ParticleStudy>& studies, const std::string& settingsJson)
 {
     StagingFolder staging(dir);
     const fs::path stage(staging.path());
@@ -77,7 +78,7 @@ void writeStudyOutputs(const std::string& dir, const std::vector<ParticleStudy>&
     writeTextFile((stage / "study.json").string(), nlohmann::json({{"r_a_bin_edges_m", edgesJson}, {"rows", rows}}).dump(1) + "\n");
     writeTextFile((stage / "ra_histograms.csv").string(), hist.str());
     writeTextFile((stage / "psd.csv").string(), psd.str());
-    writeTextFile((stage / "settings.json").string(), settings.dump(1) + "\n");
+    writeTextFile((stage / "settings.json").string(), settingsJson);
     staging.commit();
 }
 

@@ -5,16 +5,15 @@
 //   ra_histograms.csv        fraction of convex vertices per r_a bin, per particle and level
 //   psd.csv                  particle size distribution by D_eq (cumulative % passing by volume)
 //   meshes/STEM_A30.0.ply    each level's surface with vertex properties curvature (1/m), r_a (m)
-//   settings.json            the run's options (read by the plotting script for the report)
+//   settings.json            `settingsJson` as given: the run's options (read by the plotting script)
 #pragma once
 #include "lsgrain/study/shape_study.h"
 
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 namespace lsgrain {
 
-void writeStudyOutputs(const std::string& dir, const std::vector<ParticleStudy>& studies, const nlohmann::json& settings);
+void writeStudyOutputs(const std::string& dir, const std::vector<ParticleStudy>& studies, const std::string& settingsJson);
 
 }  // namespace lsgrain

@@ -1,5 +1,6 @@
 #include "lsgrain/triaxial/triaxial_run.h"
 
+#include "lsgrain/critical_state.h"
 #include "lsgrain/dem/core_solid_fraction.h"
 #include "lsgrain/dem/love_weber.h"
 #include "lsgrain/dem/servo_wall.h"
@@ -17,7 +18,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 namespace lsgrain {
@@ -111,7 +111,7 @@ struct TriaxialRun::Impl {
                 warn("inertial number " + num(Icur) + " with the strain rate relative to the current height, at eps1 " + num(eps1) +
                      ": above 1e-3 (a lower strain_rate keeps the end quasi-static too)");
             st.maxInertialCurrent = std::max(st.maxInertialCurrent, Icur);
-            if (eps1 >= 0.4) {
+            if (eps1 >= kCriticalStateStrain) {
                 st.critPhi += phi, st.critE += e, st.critQP += p > 0 ? q / p : 0, ++st.critN;
                 if (core > 0) st.critECore += eCore, ++st.critNCore;
             }
@@ -148,37 +148,28 @@ struct TriaxialRun::Impl {
         writeContactSnapshotCsv(snap, dir + name + ".csv");
     }
 
-    void writeSummary() const
+    TriaxialResult result() const
     {
-        nlohmann::json j;
-        j["particles"] = sim->bodies().size();
-        j["shapes"] = shapes.size();
-        j["D50_m"] = d50;
-        j["dt_s"] = sim->dt();
-        j["density_scaling"] = c.densityScaling;
-        j["stage"] = st.stage == 0 ? "isotropic compression" : st.stage == 1 ? "triaxial shear" : "done";
-        j["steps"] = sim->steps();
-        j["time_s"] = sim->time();
+        TriaxialResult r;
+        r.particles = sim->bodies().size(), r.shapes = shapes.size(), r.d50 = d50, r.dt = sim->dt();
+        r.densityScaling = c.densityScaling, r.stage = st.stage, r.steps = sim->steps(), r.time = sim->time();
         if (st.stage >= 1) {
-            j["e0"] = st.e0;
-            j["solid_fraction_end_of_compression"] = 1 / (1 + st.e0);
-            j["core_solid_fraction_end_of_compression"] = st.coreSolid;  // bodies more than D50 from every wall
-            if (st.coreSolid > 0) j["e0_core"] = 1 / st.coreSolid - 1;  // absent: box thinner than 2 D50
-            const char* names[9] = {"wall_sxx_Pa", "wall_syy_Pa", "wall_szz_Pa", "love_weber_sxx_Pa", "love_weber_syy_Pa", "love_weber_szz_Pa",
-                                    "love_weber_with_walls_sxx_Pa", "love_weber_with_walls_syy_Pa", "love_weber_with_walls_szz_Pa"};
-            for (int k = 0; k < 9; ++k) j["end_of_compression"][names[k]] = st.endCompression[k];
-            j["phi_peak_deg"] = st.phiPeak;
-            j["max_inertial_number"] = st.maxInertial;
-            j["max_inertial_number_current_height"] = st.maxInertialCurrent;
+            r.e0 = st.e0, r.coreSolidFraction = st.coreSolid;
+            for (int k = 0; k < 9; ++k) r.endCompression[std::size_t(k)] = st.endCompression[k];
+            r.phiPeakDeg = st.phiPeak, r.maxInertialNumber = st.maxInertial, r.maxInertialNumberCurrentHeight = st.maxInertialCurrent;
         }
         if (st.critN > 0) {
-            j["critical_state"] = {{"phi_c_deg", st.critPhi / double(st.critN)}, {"e_c", st.critE / double(st.critN)},
-                                   {"q_over_p_c", st.critQP / double(st.critN)}, {"rows", st.critN}, {"definition", "mean over eps1 >= 0.4"}};
-            // Only when every critical-state row had a core (the box stayed thicker than 2 D50).
-            if (st.critNCore == st.critN) j["critical_state"]["e_c_core"] = st.critECore / double(st.critN);
+            const double n = double(st.critN);
+            r.criticalRows = st.critN, r.phiCDeg = st.critPhi / n, r.eC = st.critE / n, r.qOverPC = st.critQP / n;
+            if (st.critNCore == st.critN) r.eCCore = st.critECore / n;
         }
+        return r;
+    }
+
+    void writeSummary() const
+    {
         AtomicFile out(dir + "/summary.json");
-        writeText(out.tempPath(), j.dump(2) + "\n");
+        writeText(out.tempPath(), triaxialSummaryJson(result()));
         out.commit();
     }
 
@@ -344,6 +335,7 @@ TriaxialRun::~TriaxialRun() = default;
 
 const Simulation& TriaxialRun::simulation() const { return *m_->sim; }
 const TriaxialStatus& TriaxialRun::status() const { return m_->status; }
+TriaxialResult TriaxialRun::result() const { return m_->result(); }
 
 bool TriaxialRun::run(const std::function<void(const TriaxialStatus&)>& progress, const std::function<bool()>& stop)
 {

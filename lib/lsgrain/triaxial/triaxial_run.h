@@ -14,6 +14,7 @@
 #include "lsgrain/error.h"
 #include "lsgrain/triaxial/run_estimate.h"
 #include "lsgrain/triaxial/triaxial_config.h"
+#include "lsgrain/triaxial/triaxial_result.h"
 
 #include <functional>
 #include <memory>
@@ -55,6 +56,8 @@ public:
 
     const Simulation& simulation() const;
     const TriaxialStatus& status() const;
+    /// What the run measured so far: the values of its summary.json.
+    TriaxialResult result() const;
 
 private:
     bool runSteps(const std::function<void(const TriaxialStatus&)>& progress, const std::function<bool()>& stop);

@@ -1,0 +1,131 @@
+// Triaxial runs from Python: triaxial(config, out_dir), their result record, the time series as
+// NumPy columns, and analyze(run_dir). Long calls release the GIL and stop on Ctrl-C (a checkpoint
+// is written; resume=True continues).
+#include "py_support.h"
+
+#include "lsgrain/critical_state.h"
+#include "lsgrain/micro/analyze_run.h"
+#include "lsgrain/progress.h"
+#include "lsgrain/triaxial/triaxial_config.h"
+#include "lsgrain/triaxial/triaxial_run.h"
+
+#include <pybind11/functional.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace lsgrain::python {
+namespace {
+
+// timeseries.csv as {column: float64 array} (every column is numeric).
+py::dict readTimeseries(const std::string& runDir)
+{
+    const std::string path = runDir + "/timeseries.csv";
+    std::ifstream in(path);
+    if (!in) throw Error(path + ": cannot read");
+    std::string line;
+    if (!std::getline(in, line) || line.empty()) throw Error(path + ": empty");
+    std::vector<std::string> names;
+    std::stringstream hs(line);
+    for (std::string n; std::getline(hs, n, ',');) names.push_back(n);
+    std::vector<std::vector<double>> cols(names.size());
+    long row = 1;
+    while (std::getline(in, line)) {
+        ++row;
+        if (line.empty()) continue;
+        std::stringstream ls(line);
+        std::size_t k = 0;
+        for (std::string v; std::getline(ls, v, ','); ++k) {
+            if (k >= names.size()) throw Error(path + ":" + std::to_string(row) + ": more fields than the header");
+            char* end = nullptr;
+            const double x = std::strtod(v.c_str(), &end);
+            if (end == v.c_str()) throw Error(path + ":" + std::to_string(row) + ": '" + v + "' is not a number");
+            cols[k].push_back(x);
+        }
+        if (k != names.size()) throw Error(path + ":" + std::to_string(row) + ": fewer fields than the header");
+    }
+    py::dict d;
+    for (std::size_t k = 0; k < names.size(); ++k)
+        d[py::str(names[k])] = py::array_t<double>(py::ssize_t(cols[k].size()), cols[k].data());
+    return d;
+}
+
+}  // namespace
+
+void bindTriaxial(py::module_& m)
+{
+    m.attr("CRITICAL_STATE_STRAIN") = kCriticalStateStrain;
+    py::class_<TriaxialResult>(m, "TriaxialResult", "What a triaxial run measured (the values of its summary.json). SI; NaN where not reached.")
+        .def_readonly("particles", &TriaxialResult::particles)
+        .def_readonly("shapes", &TriaxialResult::shapes)
+        .def_readonly("d50_m", &TriaxialResult::d50)
+        .def_readonly("dt_s", &TriaxialResult::dt)
+        .def_readonly("stage", &TriaxialResult::stage, "0 isotropic compression, 1 triaxial shear, 2 done")
+        .def_readonly("steps", &TriaxialResult::steps)
+        .def_readonly("time_s", &TriaxialResult::time)
+        .def_readonly("e0", &TriaxialResult::e0, "void ratio at the end of compression")
+        .def_readonly("phi_peak_deg", &TriaxialResult::phiPeakDeg)
+        .def_readonly("max_inertial_number", &TriaxialResult::maxInertialNumber)
+        .def_readonly("critical_rows", &TriaxialResult::criticalRows, "rows averaged for the critical state (0: not reached)")
+        .def_readonly("phi_c_deg", &TriaxialResult::phiCDeg)
+        .def_readonly("e_c", &TriaxialResult::eC)
+        .def_readonly("q_over_p_c", &TriaxialResult::qOverPC)
+        .def("to_dict", [](const TriaxialResult& r) { return py::module_::import("json").attr("loads")(triaxialSummaryJson(r)); },
+             "summary.json as a dict (the same keys and values).")
+        .def("__repr__", [](const TriaxialResult& r) {
+            return "<lsgrain.TriaxialResult " + std::to_string(r.particles) + " particles, step " + std::to_string(r.steps) +
+                   ", phi_c " + (r.critical() ? num(r.phiCDeg) + " deg" : std::string("not reached")) + ">";
+        });
+
+    m.def(
+        "triaxial",
+        [](const std::string& config, const std::string& outDir, bool resume,
+           const std::function<void(int, long, double, double)>& progress) {
+            const TriaxialConfig c = readTriaxialConfig(config);
+            if (!resume && std::filesystem::exists(outDir + "/checkpoint.bin"))
+                throw Error(outDir + ": holds a run already (use resume=True, or another folder)");
+            LongCall call;
+            return call.run<TriaxialResult>([&] {
+                TriaxialSetup setup;
+                setup.warn = call.warnings();
+                setup.placing = [&](std::size_t, std::size_t) {
+                    if (call.stopping()) throw Interrupted("interrupted while placing the specimen: nothing written");
+                };
+                TriaxialRun run(c, outDir, resume, setup);
+                const bool done = run.run(
+                    [&](const TriaxialStatus& s) {
+                        if (progress) call.call([&] { progress(s.stage, s.steps, s.axialStrain, s.meanStress); });
+                    },
+                    call.stopFlag());
+                if (!done) throw Interrupted("interrupted at step " + std::to_string(run.status().steps) + ": checkpoint written, resume=True continues");
+                return run.result();
+            });
+        },
+        py::arg("config"), py::arg("out_dir"), py::arg("resume") = false, py::arg("progress") = nullptr,
+        "What `lsgrain triaxial CONFIG --out OUT_DIR` does (docs/triaxial.md): build the specimen,\n"
+        "compress, shear; the run folder holds timeseries.csv, summary.json, vtk/, contacts/ and a\n"
+        "checkpoint. Returns a TriaxialResult. progress(stage, steps, eps1, p_Pa) every 100 steps.\n"
+        "Releases the GIL; Ctrl-C raises KeyboardInterrupt after writing a checkpoint (resume=True\n"
+        "continues bit-identically).");
+    m.def("read_timeseries", &readTimeseries, py::arg("run_dir"),
+          "A run's timeseries.csv as {column: float64 array}, the units in the column names.");
+    m.def(
+        "analyze",
+        [](const std::string& runDir, const std::string& out, bool vtk) {
+            AnalyzeOptions o;
+            o.out = out, o.vtk = vtk;
+            LongCall call;
+            const AnalyzeResult r = call.run<AnalyzeResult>([&] { return analyzeRun(runDir, o); });
+            py::dict d;
+            d["snapshots"] = r.snapshots, d["critical"] = r.critical, d["out"] = r.out;
+            return d;
+        },
+        py::arg("run_dir"), py::arg("out") = "", py::arg("vtk") = true,
+        "What `lsgrain analyze RUN_DIR` does: the micromechanics of a run's contact snapshots into\n"
+        "out (default RUN_DIR/analysis). Returns {'snapshots', 'critical', 'out'}.");
+}
+
+}  // namespace lsgrain::python
