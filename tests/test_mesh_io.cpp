@@ -119,6 +119,24 @@ TEST_CASE("saveMesh round-trips STL, OBJ and PLY through assimp", "[mesh][io]")
     CHECK_THROWS_WITH(lsgrain::saveMesh(m, scratch("x.xyz").string()), Catch::Contains("unknown mesh format"));
 }
 
+TEST_CASE("saveMesh: a binary STL's header names what it holds, and it still reads", "[mesh][io]")
+{
+    const lsgrain::Mesh m = test::scaled(test::icosphere(1), {0.02, 0.02, 0.02});
+    auto header = [](const fs::path& p) {
+        std::ifstream f(p, std::ios::binary);
+        std::string h(80, '\0');
+        f.read(h.data(), 80);
+        return h;
+    };
+    const fs::path named = scratch("named.stl"), plain = scratch("plain.stl");
+    lsgrain::saveMesh(m, named.string(), "lsgrain ballast_000 A10.0, metres");
+    lsgrain::saveMesh(m, plain.string());
+    // 80 bytes, space-padded; never "solid..." (readers would take it for ASCII STL).
+    CHECK(header(named) == std::string("lsgrain ballast_000 A10.0, metres").append(80 - 33, ' '));
+    CHECK(header(plain).rfind("lsgrain mesh, metres", 0) == 0);
+    CHECK(lsgrain::loadMesh(named.string()).mesh.triangles.size() == m.triangles.size());
+}
+
 TEST_CASE("loadMesh refuses missing, empty and garbage files with one line naming them", "[mesh][io]")
 {
     CHECK_THROWS_WITH(lsgrain::loadMesh(scratch("missing.stl").string()), Catch::Contains("missing.stl: cannot open"));

@@ -40,7 +40,7 @@ void addGenerateCommand(CLI::App& app)
             throwIfInterrupted();
             char name[64];
             std::snprintf(name, sizeof name, "%s%03zu.%s", args->prefix.c_str(), i, args->format.c_str());
-            saveMesh(particles[i].mesh, (std::filesystem::path(args->out) / name).string());
+            saveMesh(particles[i].mesh, (std::filesystem::path(args->out) / name).string(), std::string("lsgrain generated ") + name + ", metres");
             progress.step(name);
         }
         std::cerr << "lsgrain: wrote " << particles.size() << " particles to " << args->out << "\n";

@@ -9,6 +9,7 @@
 #include "lsgrain/levelset/to_mesh.h"
 #include "lsgrain/mesh/save_mesh.h"
 
+#include <filesystem>
 #include <iostream>
 
 namespace lsgrain::cli {
@@ -51,7 +52,7 @@ void addVdb2MeshCommand(CLI::App& app)
         const Mesh mesh = levelSetToMesh(*grid, args->iso);
         if (mesh.empty()) throw Error(args->input + ": grid '" + grid->getName() + "' has an empty surface");
         throwIfInterrupted();
-        saveMesh(mesh, args->output);
+        saveMesh(mesh, args->output, "lsgrain " + grid->getName() + " of " + std::filesystem::path(args->input).filename().string() + ", metres");
         std::cerr << "lsgrain: wrote " << args->output << " (grid '" << grid->getName() << "', " << mesh.triangles.size()
                   << " triangles)\n";
     });

@@ -195,6 +195,13 @@ def test_ctrl_c_stops_abrade_files_and_writes_nothing(tmp_path):
     # The same batch uninterrupted writes its files (so the check above could fail).
     lsgrain.abrade_files(inputs[:1], str(out), levels_pct=[10], resolution=20)
     assert (out / "abrasion.csv").exists()
+    # Each level's grid carries its own D_eq: the fresh one times (1 - A)^(1/3), A the measured
+    # mass loss (an independent check: D_eq of the level's measured volume, within 1 %).
+    fresh, level = lsgrain.read_vdb(str(out / "ballast_000.vdb"))
+    a = level.metadata["lsgrain_mass_loss_pct"] / 100
+    assert level.metadata["lsgrain_deq_m"] == pytest.approx(fresh.metadata["lsgrain_deq_m"] * (1 - a) ** (1 / 3), rel=1e-12)
+    assert level.metadata["lsgrain_deq_m"] == pytest.approx(lsgrain.measure(level).deq_m, rel=0.01)
+    assert level.metadata["lsgrain_model_time_s"] > 0
 
 
 def test_progress_callback_and_its_exception_stops_the_call():

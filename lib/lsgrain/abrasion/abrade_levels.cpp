@@ -46,7 +46,11 @@ openvdb::FloatGrid::Ptr tagged(openvdb::FloatGrid::Ptr g, const openvdb::FloatGr
     g->insertMeta("lsgrain_particle", openvdb::StringMetadata(input.getName()));
     g->insertMeta("lsgrain_target_pct", openvdb::DoubleMetadata(target));
     g->insertMeta("lsgrain_mass_loss_pct", openvdb::DoubleMetadata(loss));
-    g->insertMeta("lsgrain_flow_time_s", openvdb::DoubleMetadata(time));
+    // The Firey model time (b sets its scale: not a physical time, docs/abrasion.md).
+    g->insertMeta("lsgrain_model_time_s", openvdb::DoubleMetadata(time));
+    // The level's own D_eq: the fresh one scaled by the measured volume ratio (1 - A)^(1/3).
+    if (auto d = input.getMetadata<openvdb::DoubleMetadata>("lsgrain_deq_m"))
+        g->insertMeta("lsgrain_deq_m", openvdb::DoubleMetadata(d->value() * std::cbrt(1.0 - loss / 100.0)));
     g->insertMeta("lsgrain_steps", openvdb::Int64Metadata(steps));
     g->insertMeta("lsgrain_b_m3_per_s", openvdb::DoubleMetadata(b));
     g->setGridClass(openvdb::GRID_LEVEL_SET);

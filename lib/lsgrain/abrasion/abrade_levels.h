@@ -3,7 +3,8 @@
 // shortening the last step, then redistanced, and its mass loss re-measured with the Appendix
 // integral (massProperties) against the fresh particle's. Grids are named "A02.5" etc. (level 0,
 // the fresh particle, is "A00.0") and carry the input's metadata plus lsgrain_target_pct,
-// lsgrain_mass_loss_pct, lsgrain_flow_time_s, lsgrain_steps, lsgrain_b_m3_per_s.
+// lsgrain_mass_loss_pct, lsgrain_model_time_s (Firey model time, s at b), lsgrain_steps,
+// lsgrain_b_m3_per_s, and lsgrain_deq_m of the level (the fresh D_eq times (1 - A)^(1/3)).
 #pragma once
 #include "lsgrain/abrasion/firey_flow.h"
 

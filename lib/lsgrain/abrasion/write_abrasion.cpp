@@ -30,7 +30,7 @@ std::vector<AbrasionRow> writeAbrasionOutputs(const std::string& dir, const std:
         rows.push_back(r);
         grids.push_back(lv.grid);
         const std::string mesh = stem + "_" + levelName(lv.targetPct) + "." + meshFormat;
-        saveMesh(levelSetToMesh(*lv.grid), stage.file(mesh));
+        saveMesh(levelSetToMesh(*lv.grid), stage.file(mesh), "lsgrain " + stem + " " + levelName(lv.targetPct) + ", metres");
     }
     writeVdb(stage.file(stem + ".vdb"), grids);
     writeAbrasionCsv(stage.file(stem + "_levels.csv"), rows);

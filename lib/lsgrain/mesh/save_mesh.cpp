@@ -8,10 +8,11 @@
 #include <assimp/scene.h>
 #include <cctype>
 #include <filesystem>
+#include <fstream>
 
 namespace lsgrain {
 
-void saveMesh(const Mesh& mesh, const std::string& path)
+void saveMesh(const Mesh& mesh, const std::string& path, const std::string& description)
 {
     std::string ext = std::filesystem::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -21,6 +22,8 @@ void saveMesh(const Mesh& mesh, const std::string& path)
 
     aiScene scene;  // owns everything below; its destructor frees it
     scene.mRootNode = new aiNode();
+    // The description: the root node's name (OBJ, PLY) and the binary STL header (below).
+    scene.mRootNode->mName = (description.empty() ? std::string("lsgrain mesh, metres") : description).substr(0, 79);
     scene.mMaterials = new aiMaterial*[1]{new aiMaterial()};
     scene.mNumMaterials = 1;
     auto* am = new aiMesh();
@@ -48,6 +51,13 @@ void saveMesh(const Mesh& mesh, const std::string& path)
     Assimp::Exporter exporter;
     if (exporter.Export(&scene, format, out.tempPath()) != AI_SUCCESS)
         throw Error(path + ": cannot write mesh: " + exporter.GetErrorString());
+    if (ext == ".stl") {  // assimp's binary STL header says "AssimpScene" whatever the node name
+        std::string header = scene.mRootNode->mName.C_Str();
+        header.resize(80, ' ');
+        std::fstream f(out.tempPath(), std::ios::in | std::ios::out | std::ios::binary);
+        f.write(header.data(), 80);
+        if (!f) throw Error(path + ": cannot write mesh header");
+    }
     out.commit();
 }
 

@@ -1,6 +1,8 @@
 // saveMesh: write a Mesh (metres) as binary STL, OBJ or binary PLY through assimp, chosen by the
 // file extension (.stl, .obj, .ply). Written atomically (temporary file + rename).
-// Throws lsgrain::Error "<path>: <problem>" on an unknown extension or a write failure.
+// `description` names what the file holds (e.g. "lsgrain ballast_000 A10.0, metres"): the binary
+// STL header (79 characters at most) and the scene name of the other formats; default "lsgrain
+// mesh, metres". Throws lsgrain::Error "<path>: <problem>" on an unknown extension or a write failure.
 #pragma once
 #include "lsgrain/mesh/mesh.h"
 
@@ -8,6 +10,6 @@
 
 namespace lsgrain {
 
-void saveMesh(const Mesh& mesh, const std::string& path);
+void saveMesh(const Mesh& mesh, const std::string& path, const std::string& description = "");
 
 }  // namespace lsgrain
