@@ -40,6 +40,7 @@ add_library(lsgrain
   lsgrain/study/study_outputs.cpp
   lsgrain/study/study_files.cpp
   lsgrain/for_each_input.cpp
+  lsgrain/shape/measure_files.cpp
   lsgrain/study/grading.cpp
   lsgrain/study/triaxial_study_config.cpp
   lsgrain/study/triaxial_study.cpp

@@ -6,11 +6,9 @@
 
 #include "lsgrain/io/shape_table.h"
 #include "lsgrain/io/staging_folder.h"
-#include "lsgrain/shape/measure.h"
+#include "lsgrain/shape/measure_files.h"
 
-#include <filesystem>
 #include <iostream>
-#include <tbb/parallel_for.h>
 
 namespace lsgrain::cli {
 
@@ -42,28 +40,14 @@ void addShapeCommand(CLI::App& app)
             }
         if (!args->csv.empty() && !args->json.empty() && args->csv == args->json)
             throw Error(args->csv + ": given as both --csv and --json");
-        std::vector<ShapeRecord> rows(in.size());
-        std::vector<std::string> errors(in.size());
+        MeasureFilesOptions o;
+        o.particle = opts, o.load = load, o.skipBad = args->skipBad;
         Progress progress("shape", in.size());
-        tbb::parallel_for(std::size_t(0), in.size(), [&](std::size_t i) {
-            if (interrupted()) return;
-            try {
-                rows[i] = measureMeshFile(in[i], load, opts, printWarning);
-            } catch (const Error& e) {
-                errors[i] = e.what();
-            } catch (const std::bad_alloc&) {
-                errors[i] = in[i] + ": out of memory while measuring (lower --resolution)";
-            }
-            progress.step(std::filesystem::path(in[i]).filename().string());
-        });
-        throwIfInterrupted();
-        std::vector<ShapeRecord> good;
-        for (std::size_t i = 0; i < in.size(); ++i) {
-            if (errors[i].empty()) good.push_back(rows[i]);
-            else if (args->skipBad) printWarning("skipped " + errors[i]);
-            else throw Error(errors[i]);
-        }
-        if (good.empty()) throw Error("no input could be measured");
+        Callbacks cb;
+        cb.warn = printWarning;
+        cb.itemDone = [&](const std::string& stem) { progress.step(stem); };
+        cb.stop = [] { return interrupted(); };
+        const std::vector<ShapeRecord> good = measureFiles(in, o, cb).rows;
         if (!args->csv.empty()) writeShapeCsv(args->csv, good);
         if (!args->json.empty()) writeShapeJson(args->json, good);
         if (args->csv.empty() && args->json.empty()) std::cout << shapeCsv(good);

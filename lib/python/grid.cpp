@@ -7,6 +7,7 @@
 #include "lsgrain/mesh/load_mesh.h"
 #include "lsgrain/particle.h"
 #include "lsgrain/shape/measure.h"
+#include "lsgrain/shape/measure_files.h"
 #include "lsgrain/shape/measure_level_set.h"
 
 #include <pybind11/numpy.h>
@@ -200,6 +201,24 @@ void bindGrid(py::module_& m)
         py::arg("path"), py::arg("units") = "m", py::arg("resolution") = 50, py::arg("voxel_size_m") = 0.0,
         py::arg("density_kg_m3") = 2700.0, py::arg("half_width_voxels") = 5.0, py::arg("epsilon_voxels") = 1.5,
         "What `lsgrain shape FILE` measures: load and repair the mesh, build its level set, measure it.");
+    m.def(
+        "measure_files",
+        [](const std::vector<std::string>& inputs, const std::string& units, int resolution, double voxelSize, double density,
+           bool skipBad) {
+            MeasureFilesOptions o;
+            o.particle = particleOptions(resolution, voxelSize, 5.0, density, 1.5);
+            o.load.units = parseLengthUnit(units);
+            o.skipBad = skipBad;
+            LongCall call;
+            Callbacks cb;
+            cb.warn = call.warnings();
+            cb.stop = call.stopFlag();
+            return call.run<MeasureFilesResult>([&] { return measureFiles(inputs, o, cb); }).rows;
+        },
+        py::arg("inputs"), py::arg("units") = "m", py::arg("resolution") = 50, py::arg("voxel_size_m") = 0.0,
+        py::arg("density_kg_m3") = 2700.0, py::arg("skip_bad") = false,
+        "What `lsgrain shape FILES...` measures, in parallel: [ShapeRecord] in input order. A bad input\n"
+        "raises lsgrain.Error, or with skip_bad=True is skipped with a warning.");
 }
 
 }  // namespace lsgrain::python

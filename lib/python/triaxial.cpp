@@ -6,6 +6,8 @@
 #include "lsgrain/critical_state.h"
 #include "lsgrain/micro/analyze_run.h"
 #include "lsgrain/progress.h"
+#include "lsgrain/study/triaxial_study.h"
+#include "lsgrain/study/triaxial_study_config.h"
 #include "lsgrain/triaxial/triaxial_config.h"
 #include "lsgrain/triaxial/triaxial_run.h"
 
@@ -110,6 +112,34 @@ void bindTriaxial(py::module_& m)
         "checkpoint. Returns a TriaxialResult. progress(stage, steps, eps1, p_Pa) every 100 steps.\n"
         "Releases the GIL; Ctrl-C raises KeyboardInterrupt after writing a checkpoint (resume=True\n"
         "continues bit-identically).");
+    m.def(
+        "study_triaxial",
+        [](const std::string& config, const std::string& outDir, bool resume,
+           const std::function<void(int, double, const std::string&, double)>& progress) {
+            const TriaxialStudyConfig c = readTriaxialStudyConfig(config);
+            LongCall call;
+            Callbacks cb;
+            cb.warn = call.warnings();
+            cb.stop = call.stopFlag();
+            const TriaxialStudyResult r = call.run<TriaxialStudyResult>([&] {
+                return runTriaxialStudy(c, outDir, resume, cb, [&](const TriaxialStudyProgress& p) {
+                    if (progress) call.call([&] { progress(p.level, p.levelPct, p.stage, p.axialStrain); });
+                });
+            });
+            py::list rows;
+            for (const TableRow& row : r.rows) {
+                py::dict d;
+                for (const auto& [k, v] : row) d[py::str(k)] = v;
+                rows.append(d);
+            }
+            return rows;
+        },
+        py::arg("config"), py::arg("out_dir"), py::arg("resume") = false, py::arg("progress") = nullptr,
+        "What `lsgrain study triaxial CONFIG --out OUT_DIR` does (docs/study_triaxial.md): abrade the\n"
+        "shape set once, run a triaxial test and its analysis per level (OUT_DIR/A20.0/ ...), write\n"
+        "levels.csv/json. Returns the table as one dict per level (units in the keys).\n"
+        "progress(level_index, level_pct, stage, eps1). Releases the GIL; Ctrl-C raises\n"
+        "KeyboardInterrupt after a checkpoint (resume=True continues).");
     m.def("read_timeseries", &readTimeseries, py::arg("run_dir"),
           "A run's timeseries.csv as {column: float64 array}, the units in the column names.");
     m.def(

@@ -305,3 +305,37 @@ def test_study_shapes_and_study_particle_equal_the_cli(tmp_path):
     assert printed(levels[1].shape.alpha_p_deg) == float(row["alpha_p_deg"])
     assert len(levels[1].curvature) == len(levels[1].surface.vertices)
     assert len(levels[1].ra_histogram) == len(lsgrain.ra_bin_edges_m()) - 1
+
+
+def test_measure_files_equals_the_cli_rows_and_skips_bad_ones(tmp_path):
+    inputs = [os.path.join(SOURCE, "assets", "particles", "ballast_%03d.stl" % i) for i in (0, 1, 2)]
+    out = tmp_path / "shape.csv"
+    cli("shape", *inputs, "-N", "20", "--csv", str(out))
+    rows = list(csv.DictReader(open(out)))
+    recs = lsgrain.measure_files(inputs, resolution=20)
+    assert [r.name for r in recs] == [row["name"] for row in rows]
+    for r, row in zip(recs, rows):
+        assert printed(r.alpha_p_deg) == float(row["alpha_p_deg"]) and printed(r.volume_m3) == float(row["volume_m3"])
+    bad = tmp_path / "bad.stl"
+    bad.write_text("solid x\nendsolid x\n")
+    with pytest.raises(lsgrain.Error, match="bad.stl"):
+        lsgrain.measure_files(inputs[:1] + [str(bad)], resolution=20)
+    with warnings.catch_warnings(record=True) as w:
+        warnings.simplefilter("always")
+        recs = lsgrain.measure_files(inputs[:1] + [str(bad)], resolution=20, skip_bad=True)
+    assert [r.name for r in recs] == ["ballast_000"]
+    assert any("skipped" in str(x.message) and "bad.stl" in str(x.message) for x in w)
+
+
+def test_study_triaxial_returns_its_levels_table(tmp_path):
+    config = tiny_triaxial_config(tmp_path, axial_strain=0.45)
+    with open(config, "a") as f:
+        f.write("[study]\nlevels = [0, 20]\n")
+    rows = lsgrain.study_triaxial(config, str(tmp_path / "study"))
+    table = __import__("json").load(open(tmp_path / "study" / "levels.json"))
+    assert [r["level_pct"] for r in rows] == [0, 20]
+    for r, t in zip(rows, table):
+        for k, v in t.items():
+            if isinstance(v, (int, float)) and not isinstance(v, bool):
+                assert r[k] == pytest.approx(v, rel=1e-12, nan_ok=True), k
+    assert rows[1]["mass_loss_pct"] == pytest.approx(20, abs=0.011)
