@@ -15,6 +15,8 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -55,6 +57,62 @@ py::dict readTimeseries(const std::string& runDir)
     return d;
 }
 
+// A TOML value from a Python scalar or list (configs hold numbers, strings, booleans, lists).
+std::string tomlValue(const py::handle& v, const std::string& key)
+{
+    if (py::isinstance<py::bool_>(v)) return v.cast<bool>() ? "true" : "false";
+    if (py::isinstance<py::int_>(v)) return std::to_string(v.cast<long long>());
+    if (py::isinstance<py::float_>(v)) {
+        const double x = v.cast<double>();
+        if (!std::isfinite(x)) throw Error("config: " + key + ": " + num(x) + " is not a number a config can hold");
+        char buf[40];
+        std::snprintf(buf, sizeof buf, "%.17g", x);
+        std::string t = buf;
+        if (t.find_first_of(".e") == std::string::npos) t += ".0";  // a float in TOML
+        return t;
+    }
+    if (py::isinstance<py::str>(v)) {
+        std::string out = "\"";
+        for (char c : v.cast<std::string>()) {
+            if (c == '"' || c == '\\') out += '\\';
+            out += c;
+        }
+        return out + "\"";
+    }
+    if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v)) {
+        std::string out = "[";
+        for (const auto& e : v) out += (out.size() > 1 ? ", " : "") + tomlValue(e, key);
+        return out + "]";
+    }
+    throw Error("config: " + key + ": a " + std::string(py::str(v.get_type().attr("__name__"))) + " is not a config value");
+}
+
+// The TOML text of a config dict: {"shapes": {"files": [...], ...}, "contact": {...}, ...}.
+std::string tomlText(const py::dict& d)
+{
+    std::string top, tables;
+    for (const auto& [k, v] : d) {
+        const std::string key = py::str(k);
+        if (!py::isinstance<py::dict>(v)) {
+            top += key + " = " + tomlValue(v, key) + "\n";
+            continue;
+        }
+        tables += "[" + key + "]\n";
+        for (const auto& [k2, v2] : v.cast<py::dict>()) {
+            const std::string key2 = py::str(k2);
+            if (py::isinstance<py::dict>(v2)) throw Error("config: " + key + "." + key2 + ": tables nest one level deep");
+            tables += key2 + " = " + tomlValue(v2, key + "." + key2) + "\n";
+        }
+    }
+    return top + tables;
+}
+
+TriaxialConfig configOf(const py::object& config)
+{
+    if (py::isinstance<py::dict>(config)) return readTriaxialConfigText(tomlText(config.cast<py::dict>()), "<config dict>");
+    return readTriaxialConfig(config.cast<std::string>());
+}
+
 }  // namespace
 
 void bindTriaxial(py::module_& m)
@@ -84,9 +142,9 @@ void bindTriaxial(py::module_& m)
 
     m.def(
         "triaxial",
-        [](const std::string& config, const std::string& outDir, bool resume,
+        [](const py::object& config, const std::string& outDir, bool resume,
            const std::function<void(int, long, double, double)>& progress) {
-            const TriaxialConfig c = readTriaxialConfig(config);
+            const TriaxialConfig c = configOf(config);
             if (!resume && std::filesystem::exists(outDir + "/checkpoint.bin"))
                 throw Error(outDir + ": holds a run already (use resume=True, or another folder)");
             LongCall call;
@@ -108,10 +166,13 @@ void bindTriaxial(py::module_& m)
         },
         py::arg("config"), py::arg("out_dir"), py::arg("resume") = false, py::arg("progress") = nullptr,
         "What `lsgrain triaxial CONFIG --out OUT_DIR` does (docs/triaxial.md): build the specimen,\n"
+
         "compress, shear; the run folder holds timeseries.csv, summary.json, vtk/, contacts/ and a\n"
         "checkpoint. Returns a TriaxialResult. progress(stage, steps, eps1, p_Pa) every 100 steps.\n"
         "Releases the GIL; Ctrl-C raises KeyboardInterrupt after writing a checkpoint (resume=True\n"
-        "continues bit-identically).");
+        "continues bit-identically). config: a TOML path, or a dict of its tables ({'shapes':\n"
+        "{'files': [...], ...}, 'contact': {...}}; relative paths from the working directory; errors\n"
+        "name it '<config dict>').");
     m.def(
         "study_triaxial",
         [](const std::string& config, const std::string& outDir, bool resume,

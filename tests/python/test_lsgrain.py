@@ -339,3 +339,20 @@ def test_study_triaxial_returns_its_levels_table(tmp_path):
             if isinstance(v, (int, float)) and not isinstance(v, bool):
                 assert r[k] == pytest.approx(v, rel=1e-12, nan_ok=True), k
     assert rows[1]["mass_loss_pct"] == pytest.approx(20, abs=0.011)
+
+
+def test_a_triaxial_config_as_a_dict_runs_as_its_toml(tmp_path):
+    import tomllib
+    path = tiny_triaxial_config(tmp_path)
+    config = tomllib.loads(open(path).read())
+    a = lsgrain.triaxial(path, str(tmp_path / "toml"))
+    b = lsgrain.triaxial(config, str(tmp_path / "dict"))
+    assert a.to_dict() == b.to_dict()
+    assert (tmp_path / "toml" / "timeseries.csv").read_bytes() == (tmp_path / "dict" / "timeseries.csv").read_bytes()
+    config["contact"]["kn"] = -1.0
+    with pytest.raises(lsgrain.Error, match="<config dict>: contact.kn: must lie in"):
+        lsgrain.triaxial(config, str(tmp_path / "bad"))
+    config["contact"]["kn"] = {"x": 1}
+    with pytest.raises(lsgrain.Error, match="nest one level deep"):
+        lsgrain.triaxial(config, str(tmp_path / "bad"))
+    assert not (tmp_path / "bad").exists()

@@ -60,6 +60,8 @@ struct Reader {
     }
 };
 
+TriaxialConfig buildConfig(const toml::table& root, const std::string& path, const std::vector<std::string>& extraTables);
+
 TriaxialConfig readConfig(const std::string& path, const std::vector<std::string>& extraTables)
 {
     std::error_code ec;
@@ -73,6 +75,11 @@ TriaxialConfig readConfig(const std::string& path, const std::vector<std::string
         if (!std::ifstream(path)) throw Error(path + ": cannot read (permission?)");
         throw Error(path + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
     }
+    return buildConfig(root, path, extraTables);
+}
+
+TriaxialConfig buildConfig(const toml::table& root, const std::string& path, const std::vector<std::string>& extraTables)
+{
     const Reader r{path};
     TriaxialConfig c;
     c.path = path;
@@ -186,6 +193,21 @@ TriaxialConfig readTriaxialConfig(const std::string& path, const std::vector<std
         return readConfig(path, extraTables);
     } catch (const std::filesystem::filesystem_error& e) {  // e.g. an unreadable folder in shapes.files (issue 19)
         throw Error(path + ": " + (e.path1().empty() ? std::string() : e.path1().string() + ": ") + e.code().message());
+    }
+}
+
+TriaxialConfig readTriaxialConfigText(const std::string& text, const std::string& name, const std::vector<std::string>& extraTables)
+{
+    toml::table root;
+    try {
+        root = toml::parse(text, name);
+    } catch (const toml::parse_error& e) {
+        throw Error(name + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
+    }
+    try {
+        return buildConfig(root, name, extraTables);
+    } catch (const std::filesystem::filesystem_error& e) {
+        throw Error(name + ": " + (e.path1().empty() ? std::string() : e.path1().string() + ": ") + e.code().message());
     }
 }
 

@@ -59,4 +59,9 @@ struct TriaxialConfig {
 /// `extraTables`: top-level tables a caller parses itself (the study's [study]), not refused as unknown.
 TriaxialConfig readTriaxialConfig(const std::string& path, const std::vector<std::string>& extraTables = {});
 
+/// The same from TOML text; `name` stands for the file in messages, and relative paths in
+/// shapes.files resolve against its folder ("" or a bare name: the working directory).
+TriaxialConfig readTriaxialConfigText(const std::string& text, const std::string& name,
+                                      const std::vector<std::string>& extraTables = {});
+
 }  // namespace lsgrain
