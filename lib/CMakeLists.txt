@@ -61,6 +61,8 @@ add_library(lsgrain
   lsgrain/triaxial/triaxial_config.cpp
   lsgrain/triaxial/shape_library.cpp
   lsgrain/triaxial/triaxial_run.cpp
+  lsgrain/triaxial/triaxial_recorder.cpp
+  lsgrain/triaxial/triaxial_run_state.cpp
   lsgrain/triaxial/triaxial_result.cpp
   lsgrain/triaxial/checkpoint_guard.cpp lsgrain/triaxial/run_estimate.cpp lsgrain/triaxial/triaxial_specimen.cpp
   lsgrain/io/vtp_file.cpp
@@ -98,7 +100,8 @@ install(TARGETS lsgrain EXPORT lsgrainTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# io/shape_json.h is internal (it includes nlohmann-json, which the library links privately).
+# Internal headers: io/shape_json.h (it includes nlohmann-json, linked privately) and
+# triaxial/triaxial_run_impl.h (TriaxialRun's internals).
 install(DIRECTORY lsgrain DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h"
-        PATTERN "shape_json.h" EXCLUDE)
+        PATTERN "shape_json.h" EXCLUDE PATTERN "triaxial_run_impl.h" EXCLUDE)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/lsgrain/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lsgrain)

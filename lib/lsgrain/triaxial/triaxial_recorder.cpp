@@ -1,0 +1,113 @@
+// The recorder of a triaxial run: a timeseries.csv and micro.csv row every output.every steps,
+// contact and VTK snapshots, the result and summary.json (triaxial_run_impl.h).
+#include "lsgrain/critical_state.h"
+#include "lsgrain/error.h"
+#include "lsgrain/io/atomic_file.h"
+#include "lsgrain/micro/micro_measures.h"
+#include "lsgrain/triaxial/checkpoint_guard.h"
+#include "lsgrain/triaxial/triaxial_run_impl.h"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+namespace lsgrain {
+
+const char* const kTimeseriesHeader =
+    "time_s,step,stage,eps1,eps_v,void_ratio,p_Pa,q_Pa,q_over_p,phi_mob_deg,coordination,sxx_wall_Pa,syy_wall_Pa,szz_wall_Pa,"
+    "kinetic_J,inertial_number,p_bodies_Pa,q_bodies_Pa,void_ratio_core,inertial_number_current,box_x_m,box_y_m,box_z_m,"
+    "mean_overlap_m\n";
+
+
+void TriaxialRun::Impl::writeRow()
+{
+    const Eigen::Vector3d L = box();
+    // Eq. 7 with the wall contacts' branches (centroid -> contact point): the body contacts
+    // alone miss the load carried by the layer at the walls (docs/triaxial.md), a bias that
+    // grows as the box flattens in shear. Both are written.
+    const Eigen::Matrix3d s = loveWeber(true), sb = loveWeber(false);
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(0.5 * (s + s.transpose()));
+    const Eigen::Vector3d ev = es.eigenvalues();  // ascending: sigma3, sigma2, sigma1
+    const double p = ev.sum() / 3, q = ev[2] - ev[0];
+    const Eigen::Vector3d evb = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(0.5 * (sb + sb.transpose()), Eigen::EigenvaluesOnly).eigenvalues();
+    const double pb = evb.sum() / 3, qb = evb[2] - evb[0];
+    const double phi = ev[2] + ev[0] > 0 ? std::asin(std::min(1.0, q / (ev[2] + ev[0]))) * 180 / M_PI : 0;  // loose states: sigma3 < 0
+    const double eps1 = st.H0 > 0 ? (st.H0 - L.z()) / st.H0 : 0, epsV = st.V0 > 0 ? std::log(st.V0 / L.prod()) : 0;
+    const double e = L.prod() / solidVolume - 1, core = coreSolid(), eCore = core > 0 ? 1 / core - 1 : std::nan("");  // nan: no core
+    int pp = 0;
+    double overlap = 0;  // mean deepest-node overlap of the body contacts (rigidity: < 1e-3 D50)
+    for (const auto& r : sim->contacts())
+        if (r.b >= 0) ++pp, overlap += r.overlap;
+    overlap = pp > 0 ? overlap / pp : 0;
+    // I from the configured rate (relative to H0), and from the rate relative to the current
+    // height, eps1_dot H0 / H (docs/triaxial.md "Rate and density scaling").
+    const double I = st.stage == 1 ? inertialNumber(p) : 0, Icur = st.stage == 1 && L.z() > 0 ? I * st.H0 / L.z() : 0;
+    if (st.stage == 1) {
+        st.phiPeak = std::max(st.phiPeak, phi);
+        st.maxInertial = std::max(st.maxInertial, I);
+        if (Icur > 1e-3 && st.maxInertialCurrent <= 1e-3 && warn)  // the first row above 1e-3
+            warn("inertial number " + num(Icur) + " with the strain rate relative to the current height, at eps1 " + num(eps1) +
+                 ": above 1e-3 (a lower strain_rate keeps the end quasi-static too)");
+        st.maxInertialCurrent = std::max(st.maxInertialCurrent, Icur);
+        if (eps1 >= kCriticalStateStrain) {
+            st.critPhi += phi, st.critE += e, st.critQP += p > 0 ? q / p : 0, ++st.critN;
+            if (core > 0) st.critECore += eCore, ++st.critNCore;
+        }
+    }
+    char line[640];
+    std::snprintf(line, sizeof line, "%.9g,%ld,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.4g,%.6g,%.6g,%.6g,%.4g,%.3g,%.6g,%.6g,%.6g,%.3g,%.6g,%.6g,%.6g,%.4g\n",
+                  sim->time(), sim->steps(), st.stage, eps1, epsV, e, p, q, p > 0 ? q / p : 0, phi, 2.0 * pp / double(sim->bodies().size()),
+                  sim->walls()[1].stress(), sim->walls()[3].stress(), sim->walls()[5].stress(), sim->kineticEnergy(), I, pb, qb, eCore,
+                  Icur, L.x(), L.y(), L.z(), overlap);
+    append("timeseries.csv", line);
+    const ContactSnapshot snap = contactSnapshot(*sim, L, st.stage, eps1);
+    append("micro.csv", microCsvRow(snap, microMeasures(snap)));
+    status.axialStrain = eps1, status.meanStress = p;
+}
+
+void TriaxialRun::Impl::append(const std::string& name, const std::string& text) const
+{
+    std::ofstream f(dir + "/" + name, std::ios::app);
+    f << text;
+    f.flush();
+    if (!f) throw Error(dir + "/" + name + ": cannot append");
+}
+
+/// VTK files and the contact records (contacts/contacts_STEP.bin and .csv, micro/contact_snapshot.h).
+void TriaxialRun::Impl::snapshot(bool withVtk)
+{
+    if (withVtk) vtk->write(*sim);
+    const ContactSnapshot snap = contactSnapshot(*sim, box(), st.stage, axialStrain());
+    char name[64];
+    std::snprintf(name, sizeof name, "/contacts/contacts_%010ld", sim->steps());
+    writeContactSnapshot(snap, dir + name + ".bin");
+    writeContactSnapshotCsv(snap, dir + name + ".csv");
+}
+
+TriaxialResult TriaxialRun::Impl::result() const
+{
+    TriaxialResult r;
+    r.particles = sim->bodies().size(), r.shapes = shapes.size(), r.d50 = d50, r.dt = sim->dt();
+    r.densityScaling = c.densityScaling, r.stage = st.stage, r.steps = sim->steps(), r.time = sim->time();
+    if (st.stage >= 1) {
+        r.e0 = st.e0, r.coreSolidFraction = st.coreSolid;
+        for (int k = 0; k < 9; ++k) r.endCompression[std::size_t(k)] = st.endCompression[k];
+        r.phiPeakDeg = st.phiPeak, r.maxInertialNumber = st.maxInertial, r.maxInertialNumberCurrentHeight = st.maxInertialCurrent;
+    }
+    if (st.critN > 0) {
+        const double n = double(st.critN);
+        r.criticalRows = st.critN, r.phiCDeg = st.critPhi / n, r.eC = st.critE / n, r.qOverPC = st.critQP / n;
+        if (st.critNCore == st.critN) r.eCCore = st.critECore / n;
+    }
+    return r;
+}
+
+void TriaxialRun::Impl::writeSummary() const
+{
+    AtomicFile out(dir + "/summary.json");
+    writeText(out.tempPath(), triaxialSummaryJson(result()));
+    out.commit();
+}
+
+}  // namespace lsgrain
