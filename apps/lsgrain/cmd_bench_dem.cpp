@@ -128,9 +128,9 @@ void benchDem(const Options& o)
     int pp = 0, pw = 0, oneSided = 0, shallow = 0;
     double ov = 0, ovMax = 0;
     for (const auto& c : sim.contacts()) {
-        (c.b >= 0 ? pp : pw) += 1;
-        if (c.b >= 0 && (c.nodesA == 0 || c.nodesA == c.nodes)) ++oneSided;
-        if (c.b >= 0 && c.overlap < 5e-4 * D) ++shallow;
+        (!c.withWall() ? pp : pw) += 1;
+        if (!c.withWall() && (c.nodesA == 0 || c.nodesA == c.nodes)) ++oneSided;
+        if (!c.withWall() && c.overlap < 5e-4 * D) ++shallow;
         ov += c.overlap, ovMax = std::max(ovMax, c.overlap);
     }
     const double ours = o.n * o.steps / tRun, perBodyKb = double(sim.memoryBytes()) / o.n / 1024;

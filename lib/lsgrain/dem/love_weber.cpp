@@ -1,4 +1,5 @@
 #include "lsgrain/dem/love_weber.h"
+#include "lsgrain/dem/contact_side.h"
 
 #include "lsgrain/error.h"
 
@@ -10,7 +11,7 @@ Eigen::Matrix3d loveWeberStress(const std::vector<ContactRecord>& contacts, cons
     Eigen::Matrix3d s = Eigen::Matrix3d::Zero();
     for (const ContactRecord& c : contacts) {
         const Eigen::Vector3d f = c.fn + c.ft, xa = bodies[std::size_t(c.a)].x;
-        if (c.b >= 0)
+        if (!c.withWall())
             s += f * (xa - bodies[std::size_t(c.b)].x).transpose();
         else if (walls)
             s += f * (xa - c.point).transpose();

@@ -1,4 +1,5 @@
 #include "lsgrain/dem/simulation.h"
+#include "lsgrain/dem/contact_side.h"
 
 #include "lsgrain/error.h"
 
@@ -11,7 +12,7 @@ namespace {
 
 bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
 
-std::string bodyName(int b) { return b < 0 ? "wall " + std::to_string(-1 - b) : "body " + std::to_string(b); }
+std::string bodyName(int b) { return isWallSide(b) ? "wall " + std::to_string(wallOfSide(b)) : "body " + std::to_string(b); }
 
 }  // namespace
 
@@ -106,7 +107,7 @@ void Simulation::updateContactList()
     for (int i = 0; i < int(bodies_.size()); ++i)
         for (int w = 0; w < int(walls_.size()); ++w)
             if (walls_[std::size_t(w)].normal.dot(x[std::size_t(i)] - walls_[std::size_t(w)].point) < r[std::size_t(i)] + skin)
-                keys.emplace_back(i, -1 - w);
+                keys.emplace_back(i, wallSide(w));
     std::sort(keys.begin(), keys.end());
     std::vector<Contact> next(keys.size());
     std::size_t old = 0;
@@ -130,7 +131,7 @@ void Simulation::evaluate(Contact& c, double dt) const
     c.rebuilds = 0;
     Eigen::Vector3d vRel;
     double mEff, mu;
-    if (c.b >= 0) {
+    if (!isWallSide(c.b)) {
         const Body& B = bodies_[std::size_t(c.b)];
         const Shape& sb = shape(B.shape);
         const Pose& pb = poses_[std::size_t(c.b)];
@@ -161,7 +162,7 @@ void Simulation::evaluate(Contact& c, double dt) const
         mEff = sa.mass() * sb.mass() / (sa.mass() + sb.mass());
         mu = o_.friction;
     } else {
-        const Wall& w = walls_[std::size_t(-1 - c.b)];
+        const Wall& w = walls_[std::size_t(wallOfSide(c.b))];
         const Eigen::Vector3d q0 = c.nearValid ? c.xb0 : w.point;
         double moved = c.nearValid ? motion(c.a, c.xa0, c.qa0) + std::abs(w.normal.dot(w.point - q0)) : 1e300;
         if (moved > 0.9 * margin_) {
@@ -214,7 +215,7 @@ void Simulation::forces(double dt)
         const ContactGeometry& g = c.geometry;
         if (!g.touching()) continue;
         const Shape& sa = shape(bodies_[std::size_t(c.a)].shape);
-        const double rMin = c.b >= 0 ? std::min(sa.boundingRadius(), shape(bodies_[std::size_t(c.b)].shape).boundingRadius())
+        const double rMin = !isWallSide(c.b) ? std::min(sa.boundingRadius(), shape(bodies_[std::size_t(c.b)].shape).boundingRadius())
                                      : sa.boundingRadius();
         const double limit = (started_ && steps_ == 0 && dt == 0 ? o_.initialOverlap : o_.maxOverlap) * rMin;
         if (g.deep || g.depth > limit)
@@ -226,12 +227,12 @@ void Simulation::forces(double dt)
         F_[std::size_t(c.a)] += Ft;
         T_[std::size_t(c.a)] += f.moment + (g.centre - bodies_[std::size_t(c.a)].x).cross(Ft);
         stiffness_[std::size_t(c.a)] += f.stiffness;
-        if (c.b >= 0) {
+        if (!isWallSide(c.b)) {
             F_[std::size_t(c.b)] -= Ft;
             T_[std::size_t(c.b)] -= f.moment + (g.centre - bodies_[std::size_t(c.b)].x).cross(Ft);
             stiffness_[std::size_t(c.b)] += f.stiffness;
         } else {
-            Wall& w = walls_[std::size_t(-1 - c.b)];
+            Wall& w = walls_[std::size_t(wallOfSide(c.b))];
             w.force -= Ft;
             ++w.contacts;
             w.stiffness += f.stiffness;

@@ -6,6 +6,7 @@
 // Units: SI (m, s, kg, N, J).
 #pragma once
 #include "lsgrain/dem/broad_phase.h"
+#include "lsgrain/dem/contact_side.h"
 #include "lsgrain/dem/contact_law.h"
 #include "lsgrain/dem/rigid_body.h"
 #include "lsgrain/dem/shape.h"
@@ -39,13 +40,15 @@ struct SimulationOptions {
 
 /// One touching contact, as the last step saw it (forces on body a, world frame).
 struct ContactRecord {
-    int a = 0, b = 0;              ///< bodies; b < 0 is wall -1-b
+    int a = 0, b = 0;              ///< bodies; b: a body, or a wall side (dem/contact_side.h)
     Eigen::Vector3d point, normal; ///< m; unit, from b towards a
     Eigen::Vector3d fn, ft;        ///< N, on a
     double overlap = 0;            ///< deepest node, m
     int nodes = 0;                 ///< penetrating nodes (both directions)
     int nodesA = 0;                ///< of them, a's nodes inside b
     bool sliding = false;
+    bool withWall() const { return isWallSide(b); }
+    int wall() const { return wallOfSide(b); }  ///< when withWall()
 };
 
 class Simulation {
@@ -99,7 +102,7 @@ public:
 
 private:
     struct Contact {
-        int a = 0, b = 0;                          // b < 0: wall -1-b
+        int a = 0, b = 0;                          // b: a body or a wall side (contact_side.h)
         NodeList nearA, nearB;                     // nodes that may touch, valid while the motion bound < margin
         Eigen::Vector3d xa0, xb0;                  // poses when the lists were built
         Eigen::Quaterniond qa0, qb0;

@@ -1,5 +1,6 @@
 // Simulation::save / load (checkpoints) and setFriction.
 #include "lsgrain/dem/simulation.h"
+#include "lsgrain/dem/contact_side.h"
 
 #include "lsgrain/error.h"
 
@@ -128,7 +129,7 @@ void Simulation::load(std::istream& is)
         i.pod(c.a), i.pod(c.b), i.vec(c.nearA), i.vec(c.nearB), i.pod(c.xa0), i.pod(c.xb0), i.pod(c.qa0), i.pod(c.qb0);
         i.pod(nv), i.pod(fm), i.pod(c.history);
         c.nearValid = nv != 0, c.firstIsMaster = fm != 0;
-        if (c.a < 0 || c.a >= int(bodies_.size()) || c.b >= int(bodies_.size()) || -1 - c.b >= int(walls_.size()))
+        if (c.a < 0 || c.a >= int(bodies_.size()) || c.b >= int(bodies_.size()) || wallOfSide(c.b) >= int(walls_.size()))
             throw Error("simulation state: corrupt contact list");
     }
     i.pod(magic);
@@ -183,17 +184,17 @@ void Simulation::load(std::istream& is)
     for (const Wall& w : walls_)
         if (!finite(w.force) || !(w.stiffness >= 0 && std::isfinite(w.stiffness)) || w.contacts < 0) corrupt("a wall's forces");
     for (const ContactRecord& r : records_)
-        if (r.a < 0 || r.a >= nb || r.b >= nb || -1 - r.b >= nw || !validBool(r.sliding)) corrupt("contact records");
+        if (r.a < 0 || r.a >= nb || r.b >= nb || wallOfSide(r.b) >= nw || !validBool(r.sliding)) corrupt("contact records");
     for (std::size_t k = 0; k < contacts_.size(); ++k) {
         const Contact& c = contacts_[k];
         if (k > 0 && !(std::make_pair(contacts_[k - 1].a, contacts_[k - 1].b) < std::make_pair(c.a, c.b))) corrupt("contact order");
         const std::size_t nodesA = shape(bodies_[std::size_t(c.a)].shape).nodes().size(),
-                          nodesB = c.b >= 0 ? shape(bodies_[std::size_t(c.b)].shape).nodes().size() : 0;
+                          nodesB = !isWallSide(c.b) ? shape(bodies_[std::size_t(c.b)].shape).nodes().size() : 0;
         for (const NearNode& m : c.nearA)
             if (m.index >= nodesA) corrupt("a contact's node list");
         for (const NearNode& m : c.nearB)
             if (m.index >= nodesB) corrupt("a contact's node list");
-        if ((c.nearValid && (!finite(c.xa0) || !finite(c.xb0) || !unit(c.qa0) || (c.b >= 0 && !unit(c.qb0)))) ||
+        if ((c.nearValid && (!finite(c.xa0) || !finite(c.xb0) || !unit(c.qa0) || (!isWallSide(c.b) && !unit(c.qb0)))) ||
             !finite(c.history.shear) || !validBool(c.history.sliding))
             corrupt("a contact's history");
     }

@@ -1,4 +1,5 @@
 #include "lsgrain/dem/vtk_snapshots.h"
+#include "lsgrain/dem/contact_side.h"
 
 #include "lsgrain/error.h"
 #include "lsgrain/io/vtp_file.h"
@@ -91,7 +92,7 @@ void VtkSnapshots::write(const Simulation& sim)
             const Eigen::Vector3d& a = sim.bodies()[std::size_t(c.a)].x;
             xyz.insert(xyz.end(), {a.x(), a.y(), a.z(), c.point.x(), c.point.y(), c.point.z()});
             conn.insert(conn.end(), {base, base + 1});
-            if (c.b >= 0) {
+            if (!c.withWall()) {
                 const Eigen::Vector3d& b = sim.bodies()[std::size_t(c.b)].x;
                 xyz.insert(xyz.end(), {b.x(), b.y(), b.z()});
                 conn.push_back(base + 2);

@@ -28,7 +28,7 @@ std::string normalRows(const ContactSnapshot& s)
     std::vector<int> count(kCosBins * kAzimuthBins, 0);
     int n = 0;
     for (const ContactSample& c : s.contacts) {
-        if (c.b < 0) continue;
+        if (c.withWall()) continue;
         const Eigen::Vector3d v = c.normal.z() < 0 ? Eigen::Vector3d(-c.normal) : c.normal;
         const int i = std::min(int(v.z() * kCosBins), kCosBins - 1);
         double az = std::atan2(v.y(), v.x());

@@ -5,6 +5,7 @@
 // back by readContactSnapshot) and as CSV (for any other tool). Units: m, N, s.
 #pragma once
 #include "lsgrain/dem/simulation.h"
+#include "lsgrain/dem/contact_side.h"
 
 #include <Eigen/Core>
 #include <string>
@@ -13,8 +14,9 @@
 namespace lsgrain {
 
 struct ContactSample {
-    int a = 0, b = 0;           ///< bodies; b < 0: wall -1-b (then xb = point, branch = ra)
+    int a = 0, b = 0;           ///< bodies; b: a body or a wall side (dem/contact_side.h; then xb = point, branch = ra)
     bool sliding = false;
+    bool withWall() const { return isWallSide(b); }
     Eigen::Vector3d point = Eigen::Vector3d::Zero();   ///< m
     Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< unit, from b towards a
     Eigen::Vector3d fn = Eigen::Vector3d::Zero(), ft = Eigen::Vector3d::Zero();  ///< N, on a (b gets minus)

@@ -24,7 +24,7 @@ Anisotropy anisotropy(const ContactSnapshot& s)
     const double V = s.volume();
     Eigen::Matrix3d sigma = Eigen::Matrix3d::Zero(), sigmaS = Eigen::Matrix3d::Zero();
     for (const ContactSample& c : s.contacts) {
-        if (c.b < 0) continue;
+        if (c.withWall()) continue;
         const Eigen::Vector3d f = c.fn + c.ft, l = -c.branch;  // l = x_a - x_b, along n
         out.phi += c.normal * c.normal.transpose();
         sigma += f * l.transpose() / V;
@@ -37,7 +37,7 @@ Anisotropy anisotropy(const ContactSnapshot& s)
     out.Ac = 7.5 * dev(out.phi);
     Eigen::Matrix3d Hn = Eigen::Matrix3d::Zero(), Ht = Eigen::Matrix3d::Zero(), Hl = Eigen::Matrix3d::Zero();
     for (const ContactSample& c : s.contacts) {
-        if (c.b < 0) continue;
+        if (c.withWall()) continue;
         const Eigen::Vector3d& n = c.normal;
         const Eigen::Vector3d f = c.fn + c.ft;
         // 1/(4 pi E(n)); E from the second-order fit can reach 0 for a strongly anisotropic

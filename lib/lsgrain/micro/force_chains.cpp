@@ -12,12 +12,12 @@ void writeForceChains(const ContactSnapshot& s, const std::string& path)
     double sum = 0;
     int n = 0;
     for (const ContactSample& c : s.contacts)
-        if (c.b >= 0) sum += c.fn.norm(), ++n;
+        if (!c.withWall()) sum += c.fn.norm(), ++n;
     const double mean = n > 0 && sum > 0 ? sum / n : 1;
     std::vector<double> xyz, fn, ratio;
     std::vector<std::int64_t> conn, offs;
     for (const ContactSample& c : s.contacts) {
-        if (c.b < 0) continue;
+        if (c.withWall()) continue;
         for (const Eigen::Vector3d* r : {&c.ra, &c.rb}) {
             const Eigen::Vector3d x = c.point - *r;  // the body's centroid
             const std::int64_t base = std::int64_t(xyz.size() / 3);

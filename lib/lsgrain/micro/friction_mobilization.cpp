@@ -9,7 +9,7 @@ FrictionMobilization frictionMobilization(const ContactSnapshot& s)
     int sliding = 0;
     for (const ContactSample& c : s.contacts) {
         const double fn = c.fn.norm();
-        if (c.b < 0 || !(fn > 0)) continue;
+        if (c.withWall() || !(fn > 0)) continue;
         const double ft = c.ft.norm();
         sumN += fn, sumT += ft, sumRatio += ft / fn, sliding += c.sliding, ++m.contacts;
     }

@@ -46,7 +46,7 @@ Subnetworks contactSubnetworks(const ContactSnapshot& s, int groups, double widt
         ++g.branches;
     };
     for (const ContactSample& c : s.contacts) {
-        if (c.b < 0) continue;  // Eq. 7 counts body contacts only
+        if (c.withWall()) continue;  // Eq. 7 counts body contacts only
         const Eigen::Vector3d f = c.fn + c.ft;
         add(f, c.ra, -c.normal);  // the normal points from b to a: a's outward normal is -n
         add(-f, c.rb, c.normal);

@@ -1,6 +1,7 @@
 // The recorder of a triaxial run: a timeseries.csv and micro.csv row every output.every steps,
 // contact and VTK snapshots, the result and summary.json (triaxial_run_impl.h).
 #include "lsgrain/critical_state.h"
+#include "lsgrain/dem/contact_side.h"
 #include "lsgrain/error.h"
 #include "lsgrain/io/atomic_file.h"
 #include "lsgrain/micro/micro_measures.h"
@@ -38,7 +39,7 @@ void TriaxialRun::Impl::writeRow()
     int pp = 0;
     double overlap = 0;  // mean deepest-node overlap of the body contacts (rigidity: < 1e-3 D50)
     for (const auto& r : sim->contacts())
-        if (r.b >= 0) ++pp, overlap += r.overlap;
+        if (!r.withWall()) ++pp, overlap += r.overlap;
     overlap = pp > 0 ? overlap / pp : 0;
     // I from the configured rate (relative to H0), and from the rate relative to the current
     // height, eps1_dot H0 / H (docs/triaxial.md "Rate and density scaling").
@@ -58,7 +59,7 @@ void TriaxialRun::Impl::writeRow()
     char line[640];
     std::snprintf(line, sizeof line, "%.9g,%ld,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.4g,%.6g,%.6g,%.6g,%.4g,%.3g,%.6g,%.6g,%.6g,%.3g,%.6g,%.6g,%.6g,%.4g\n",
                   sim->time(), sim->steps(), st.stage, eps1, epsV, e, p, q, p > 0 ? q / p : 0, phi, 2.0 * pp / double(sim->bodies().size()),
-                  sim->walls()[1].stress(), sim->walls()[3].stress(), sim->walls()[5].stress(), sim->kineticEnergy(), I, pb, qb, eCore,
+                  sim->walls()[kWallPlusX].stress(), sim->walls()[kWallPlusY].stress(), sim->walls()[kWallTop].stress(), sim->kineticEnergy(), I, pb, qb, eCore,
                   Icur, L.x(), L.y(), L.z(), overlap);
     append("timeseries.csv", line);
     const ContactSnapshot snap = contactSnapshot(*sim, L, st.stage, eps1);

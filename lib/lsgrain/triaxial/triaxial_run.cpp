@@ -2,6 +2,7 @@
 // API (triaxial_run.h). The recorder is in triaxial_recorder.cpp, the run state's checkpoint in
 // triaxial_run_state.cpp; triaxial_run_impl.h holds what they share.
 #include "lsgrain/triaxial/triaxial_run.h"
+#include "lsgrain/dem/contact_side.h"
 
 #include "lsgrain/error.h"
 #include "lsgrain/micro/micro_measures.h"
@@ -118,7 +119,7 @@ void TriaxialRun::Impl::startShear()
     const Eigen::Vector3d L = box();
     const Eigen::Matrix3d lw = loveWeber(false), lww = loveWeber(true);
     for (int a = 0; a < 3; ++a) {
-        st.endCompression[a] = sim->walls()[std::size_t(2 * a + 1)].stress();
+        st.endCompression[a] = sim->walls()[std::size_t(plusWall(a))].stress();
         st.endCompression[3 + a] = lw(a, a), st.endCompression[6 + a] = lww(a, a);
     }
     st.e0 = L.prod() / solidVolume - 1;
@@ -183,9 +184,9 @@ bool TriaxialRun::runSteps(const std::function<void(const TriaxialStatus&)>& pro
         if (m.st.stage == 0) {
             for (int k = 0; k < 6; ++k) m.servo.control(sim.wall(k), dt);
         } else {
-            for (int k = 0; k < 4; ++k) m.servo.control(sim.wall(k), dt);
-            sim.wall(4).velocity.setZero();
-            sim.wall(5).velocity = m.c.strainRate * m.st.H0 * sim.walls()[5].normal;
+            for (int k = kWallMinusX; k <= kWallPlusY; ++k) m.servo.control(sim.wall(k), dt);  // lateral: sigma_0
+            sim.wall(kWallBottom).velocity.setZero();
+            sim.wall(kWallTop).velocity = m.c.strainRate * m.st.H0 * sim.walls()[kWallTop].normal;
         }
         sim.step();
         m.setAreas();
