@@ -40,8 +40,12 @@ target_compile_definitions(lsgrain_tests PRIVATE
   LSGRAIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Fast tests run by default; [long] ones carry the ctest label "long" (ctest -L long).
-catch_discover_tests(lsgrain_tests TEST_SPEC "~[long]" PROPERTIES LABELS unit)
-catch_discover_tests(lsgrain_tests TEST_SPEC "[long]" TEST_PREFIX "long:" PROPERTIES LABELS long)
+# Scratch files under this build's own temp folder (TMPDIR): two builds' suites (Release and the
+# sanitizer build) can run at once without sharing /tmp/lsgrain-test-* folders.
+set(LSGRAIN_TEST_TMP ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+file(MAKE_DIRECTORY ${LSGRAIN_TEST_TMP})
+catch_discover_tests(lsgrain_tests TEST_SPEC "~[long]" PROPERTIES LABELS unit ENVIRONMENT "TMPDIR=${LSGRAIN_TEST_TMP}")
+catch_discover_tests(lsgrain_tests TEST_SPEC "[long]" TEST_PREFIX "long:" PROPERTIES LABELS long ENVIRONMENT "TMPDIR=${LSGRAIN_TEST_TMP}")
 
 # End-to-end CLI checks: errors, atomic outputs, and that other readers open our VDB files.
 if(TARGET lsgrain_cli)  # not in the sanitizer build (scripts/sanitize.sh)
