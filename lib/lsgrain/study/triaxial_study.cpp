@@ -1,9 +1,9 @@
 #include "lsgrain/study/triaxial_study.h"
 
 #include "lsgrain/abrasion/abrade_files.h"
+#include "lsgrain/io/check_vdb_file.h"
 #include "lsgrain/io/staging_folder.h"
 #include "lsgrain/io/text_file.h"
-#include "lsgrain/io/vdb_file.h"
 #include "lsgrain/micro/analyze_run.h"
 #include "lsgrain/triaxial/triaxial_run.h"
 
@@ -27,8 +27,9 @@ std::vector<std::string> abradedShapes(const std::string& dir, const std::vector
     if (vdbs.empty()) throw Error(dir + ": abrasion folder holds no .vdb file");
     std::sort(vdbs.begin(), vdbs.end());
     for (const auto& f : vdbs) {
-        std::vector<std::string> names;
-        for (const auto& g : readLevelSets(f)) names.push_back(g->getName());
+        std::vector<std::string> names;  // from the file's structure: no grid is loaded here
+        for (const auto& e : checkVdbFile(f))
+            if (e.isFloat) names.push_back(e.name);
         for (double l : levels)
             if (std::find(names.begin(), names.end(), levelName(l)) == names.end())
                 throw Error(f + ": has no grid " + levelName(l) + " (the abrasion folder lacks level " + num(l) + " %)");
