@@ -40,6 +40,7 @@ add_library(lsgrain
   lsgrain/study/study_outputs.cpp
   lsgrain/study/study_files.cpp
   lsgrain/for_each_input.cpp
+  lsgrain/progress.cpp
   lsgrain/shape/measure_files.cpp
   lsgrain/study/grading.cpp
   lsgrain/study/triaxial_study_config.cpp
@@ -66,6 +67,7 @@ add_library(lsgrain
   lsgrain/triaxial/triaxial_result.cpp
   lsgrain/triaxial/checkpoint_guard.cpp lsgrain/triaxial/run_estimate.cpp lsgrain/triaxial/triaxial_specimen.cpp
   lsgrain/io/vtp_file.cpp
+  lsgrain/io/vtp_surface.cpp
   lsgrain/generate/superellipsoid.cpp
   lsgrain/micro/contact_snapshot.cpp
   lsgrain/micro/subnetworks.cpp
@@ -92,6 +94,9 @@ set_source_files_properties(lsgrain/abrasion/firey_flow.cpp lsgrain/abrasion/ban
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(lsgrain PRIVATE nlohmann_json::nlohmann_json)
 # toml++ (Debian: libtomlplusplus-dev, a compiled library found by pkg-config) reads triaxial configs.
+# zlib (Debian: zlib1g-dev) compresses the bodies' .vtp snapshots as VTK's vtkZLibDataCompressor.
+find_package(ZLIB REQUIRED)
+target_link_libraries(lsgrain PRIVATE ZLIB::ZLIB)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 target_link_libraries(lsgrain PRIVATE PkgConfig::TOMLPP)

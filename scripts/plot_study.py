@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Figures and report of a shape study (lsgrain study shapes ... --out DIR), from its CSV/JSON only:
-   fig1a_psd.png       size distribution by D_eq (cumulative % passing by volume), grading limits
-                       from DIR/grading.csv when present (paper Fig. 1a)
+   fig1a_psd.png       size distribution by D_eq (cumulative % passing by volume; log axis, ticks
+                       in plain mm at the grading's sieve sizes), grading limits from
+                       DIR/grading.csv when present (paper Fig. 1a)
    fig1b_zingg.png     Zingg diagram F vs E of the fresh particles, coloured by alpha_p (Fig. 1b)
    fig4_cdfs.png       cumulative distributions of F, E and alpha_p per level (Fig. 4)
    fig6_ra.png         r_a histograms per level: every particle, their mean and min-max band (Fig. 6)
@@ -16,6 +17,7 @@ import sys
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker as ticker  # noqa: E402
 import numpy as np  # noqa: E402
 
 
@@ -29,6 +31,51 @@ def save(fig, path):
     fig.savefig(tmp, dpi=130, bbox_inches="tight")
     plt.close(fig)
     os.replace(tmp, path)  # no half-written figure
+
+
+TICKS_PER_DECADE = (1, 1.5, 2, 2.5, 3, 4, 5, 6.3, 8)  # plain millimetre ticks on the log axis where no sieve sizes are given
+
+
+def mm_ticks(ax, lo, hi, sieves=()):
+    """Log axis from lo to hi (mm) with plain-number tick labels ("31.5", not 3.15x10^1): the grading's
+    sieve sizes where given, else 1-1.5-2-2.5-3-4-5-6.3-8 per decade (1-2-5 over more than a decade)."""
+    ax.set_xscale("log")
+    ax.set_xlim(lo, hi)
+    ticks = sorted({s for s in sieves if lo <= s <= hi})
+    if len(ticks) < 2:
+        k0, k1 = int(np.floor(np.log10(lo))), int(np.ceil(np.log10(hi)))
+        for subs in (TICKS_PER_DECADE, (1, 2, 5), (1,)):
+            ticks = [m * 10.0 ** k for k in range(k0, k1 + 1) for m in subs if lo <= m * 10.0 ** k <= hi]
+            if len(ticks) <= 8:
+                break
+    ax.xaxis.set_major_locator(ticker.FixedLocator(ticks))
+    ax.xaxis.set_major_formatter(ticker.FuncFormatter(lambda v, _: "%g" % float("%.3g" % v)))
+    ax.xaxis.set_minor_locator(ticker.LogLocator(subs="all"))
+    ax.xaxis.set_minor_formatter(ticker.NullFormatter())
+
+
+def fig_psd(d):
+    """Fig. 1a: cumulative % passing by volume against D_eq (mm, log axis), grading limits from
+    d/grading.csv when present."""
+    psd = rows(os.path.join(d, "psd.csv"))
+    x = [float(r["deq_m"]) * 1e3 for r in psd]
+    fig, ax = plt.subplots(figsize=(5, 3.6))
+    ax.plot(x, [float(r["cumulative_passing_pct"]) for r in psd], "o-", label="particles")
+    g = os.path.join(d, "grading.csv")
+    s = []
+    if os.path.exists(g):
+        gr = rows(g)
+        s = [float(r["sieve_mm"]) for r in gr]
+        ax.plot(s, [float(r["lower_pct"]) for r in gr], "k--", lw=1, label="grading limits")
+        ax.plot(s, [float(r["upper_pct"]) for r in gr], "k--", lw=1)
+    lo, hi = min(x + s), max(x + s)
+    mm_ticks(ax, lo / 1.08, hi * 1.08, s)
+    ax.set_xlabel("volume-equivalent diameter $D_{eq}$ (mm)")
+    ax.set_ylabel("cumulative passing by volume (%)")
+    ax.set_ylim(0, 100)
+    ax.grid(alpha=0.3, which="major")
+    ax.legend()
+    return fig
 
 
 def main(d):
@@ -46,21 +93,7 @@ def main(d):
     lcol = {lv: cmap(i / max(1, len(levels) - 1)) for i, lv in enumerate(levels)}
 
     # Fig. 1a: size distribution
-    psd = rows(os.path.join(d, "psd.csv"))
-    fig, ax = plt.subplots(figsize=(5, 3.6))
-    ax.plot([float(r["deq_m"]) * 1e3 for r in psd], [float(r["cumulative_passing_pct"]) for r in psd], "o-", label="particles")
-    g = os.path.join(d, "grading.csv")
-    if os.path.exists(g):
-        gr = rows(g)
-        s = [float(r["sieve_mm"]) for r in gr]
-        ax.plot(s, [float(r["lower_pct"]) for r in gr], "k--", lw=1, label="grading limits")
-        ax.plot(s, [float(r["upper_pct"]) for r in gr], "k--", lw=1)
-    ax.set_xscale("log")
-    ax.set_xlabel("volume-equivalent diameter $D_{eq}$ (mm)")
-    ax.set_ylabel("cumulative passing by volume (%)")
-    ax.set_ylim(0, 100)
-    ax.legend()
-    save(fig, os.path.join(d, "fig1a_psd.png"))
+    save(fig_psd(d), os.path.join(d, "fig1a_psd.png"))
 
     # Fig. 1b: Zingg diagram
     fig, ax = plt.subplots(figsize=(4.6, 4))

@@ -230,7 +230,7 @@ def fig13(figs, d, levels, settings):
     for j, pct in enumerate(pair):
         micro = load_micro(os.path.join(d, name(pct)))
         e1 = [100 * float(r["eps1"]) for r in micro]
-        p = col(micro, "p_Pa")
+        p = col(micro, "p_bodies_Pa")
         a, b = axs[0][j], axs[1][j]
         for k, g in enumerate(GROUPS):
             pj = col(micro, "w_" + g) * p  # p^j = w^j p, q^j = (q^j/p^j) p^j: the window sums stresses
@@ -240,7 +240,7 @@ def fig13(figs, d, levels, settings):
             c = cmap(k / (len(GROUPS) - 1))
             a.plot(e1, masked(windowed(e1, col(micro, "qp_" + g) * pj, pj), w), color=c, label=plot_micro.label(g))
             b.plot(e1, w, color=c, label=plot_micro.label(g))
-        a.plot(e1, windowed(e1, col(micro, "q_over_p") * p, p), "k--", label="q/p (body contacts)")
+        a.plot(e1, windowed(e1, col(micro, "q_over_p_bodies") * p, p), "k--", label="q/p (body contacts)")
         what = "fresh" if pct == 0 else "abraded"
         if j == 1 and pct != 20.0:
             what += ", no $A_l$ = 20 % level: the highest"
@@ -386,7 +386,7 @@ def report(d, levels, settings, drawn):
               "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for lv in levels:
         lines.append("| %g | %s |" % (float(lv["level_pct"]), " | ".join(fmt(lv[k]) for k in (
-            "q_over_p_c_walls", "q_over_p_c_bodies", "eq11_sum_c", "I_m_c", "coordination_c", "a_c_c", "a_n_c", "a_t_c", "a_cf_c",
+            "q_over_p_c_with_walls", "q_over_p_c_bodies", "eq11_sum_c", "I_m_c", "coordination_c", "a_c_c", "a_n_c", "a_t_c", "a_cf_c",
             "a_s_c", "max_inertial_number", "max_inertial_number_current_height"))))
     widths = [min(float(lv["box_x_end_compression_over_D_max"]), float(lv["box_y_end_compression_over_D_max"])) for lv in levels]
     lines += ["", "## Representative volume", "",

@@ -4,10 +4,12 @@
     /usr/bin/python3 scripts/plot_triaxial.py RUN [RUN2 ...] [--out fig9.png]
 
 Top: stress ratio q/p against the axial strain eps1; bottom: volumetric strain eps_v = ln(V0/V)
-(dilation negative) against eps1; one curve per run (its folder name), shear stage only.
+(negative = dilation: V > V0) against eps1; one curve per run, labelled with its folder name and,
+from its summary.json, its particles, shapes and D50; shear stage only.
 Reads only the CSV (numpy, matplotlib; Debian python3-numpy, python3-matplotlib).
 """
 import csv
+import json
 import os
 import sys
 
@@ -18,9 +20,46 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 
 def load(run):
+    """eps1, q/p (Eq. 7 with the wall contacts: q_over_p_with_walls, q_over_p before the issue-18
+    rename) and eps_v of the shear rows of RUN/timeseries.csv."""
     with open(os.path.join(run, "timeseries.csv")) as f:
         rows = [r for r in csv.DictReader(f) if r["stage"] in ("1", "2")]
-    return ([float(r["eps1"]) for r in rows], [float(r["q_over_p"]) for r in rows], [float(r["eps_v"]) for r in rows])
+    qp = "q_over_p_with_walls" if rows and "q_over_p_with_walls" in rows[0] else "q_over_p"
+    return ([float(r["eps1"]) for r in rows], [float(r[qp]) for r in rows], [float(r["eps_v"]) for r in rows])
+
+
+def run_label(run):
+    """The run's folder name and, from its summary.json where present, what the specimen is."""
+    name = os.path.basename(os.path.normpath(run))
+    try:
+        with open(os.path.join(run, "summary.json")) as f:
+            s = json.load(f)
+        return "%s: %d particles (%d shapes), $D_{50}$ = %.1f mm" % (name, s["particles"], s["shapes"], 1e3 * s["D50_m"])
+    except (OSError, KeyError, TypeError, ValueError):
+        return "run %s" % name
+
+
+def figure(runs):
+    """Fig. 9: q/p (Eq. 7 with the wall contacts) and eps_v = ln(V0/V) against eps1, one curve per run."""
+    fig, (a, b) = plt.subplots(2, 1, figsize=(6.5, 7), sharex=True)
+    for run in runs:
+        e1, qp, ev = load(run)
+        if not e1:
+            sys.exit("%s: no shear-stage rows in timeseries.csv" % run)
+        name = run_label(run)
+        a.plot([100 * x for x in e1], qp, label=name)
+        b.plot([100 * x for x in e1], [100 * x for x in ev], label=name)
+    a.set_ylabel("stress ratio q/p, Eq. 7 with walls (-)")
+    b.set_ylabel("volumetric strain $\\varepsilon_v$ = ln($V_0/V$) (%)\nnegative = dilation, positive = contraction")
+    b.axhline(0, color="0.5", lw=0.6)
+    b.set_xlabel("axial strain $\\varepsilon_1$ (%)")
+    a.set_title("(a) stress ratio q/p (Love-Weber stress, Eq. 7, with the wall contacts), shear stage", fontsize=9)
+    b.set_title("(b) volumetric strain $\\varepsilon_v$ (negative = dilation)", fontsize=9)
+    a.legend(fontsize=8, title="run folder: specimen", title_fontsize=8)
+    a.grid(alpha=0.3)
+    b.grid(alpha=0.3)
+    fig.tight_layout()
+    return fig
 
 
 def main(argv):
@@ -32,24 +71,11 @@ def main(argv):
     if not argv:
         sys.exit("usage: plot_triaxial.py RUN [RUN2 ...] [--out fig9.png]")
     out = out or os.path.join(argv[0], "fig9_triaxial.png")
-    fig, (a, b) = plt.subplots(2, 1, figsize=(6, 7), sharex=True)
-    for run in argv:
-        e1, qp, ev = load(run)
-        if not e1:
-            sys.exit("%s: no shear-stage rows in timeseries.csv" % run)
-        name = os.path.basename(os.path.normpath(run))
-        a.plot([100 * x for x in e1], qp, label=name)
-        b.plot([100 * x for x in e1], [100 * x for x in ev], label=name)
-    a.set_ylabel("q/p (-)")
-    b.set_ylabel("volumetric strain $\\varepsilon_v$ (%)")
-    b.set_xlabel("axial strain $\\varepsilon_1$ (%)")
-    a.legend()
-    a.grid(alpha=0.3)
-    b.grid(alpha=0.3)
-    fig.tight_layout()
+    fig = figure(argv)
     tmp = out + ".tmp.png"
     fig.savefig(tmp, dpi=150)
     os.replace(tmp, out)
+    plt.close(fig)
     print(out)
 
 

@@ -6,7 +6,7 @@
 set -euo pipefail
 pkgs=(cmake make g++ pkg-config
       libopenvdb-dev libtbb-dev libeigen3-dev libassimp-dev libboost-iostreams-dev libimath-dev
-      libcli11-dev nlohmann-json3-dev libtomlplusplus-dev catch2
+      libcli11-dev nlohmann-json3-dev libtomlplusplus-dev catch2 zlib1g-dev
       python3 python3-numpy python3-matplotlib libopenvdb-tools python3-openvdb
       pybind11-dev python3-dev python3-pytest   # the Python module and its tests (docs/python.md)
       meshlab xvfb xauth   # the MeshLab APSS comparison (tests/cli/meshlab_apss.sh)

@@ -34,7 +34,8 @@ add_executable(lsgrain_tests
   test_triaxial_study.cpp
   dem_support.cpp
 )
-target_link_libraries(lsgrain_tests PRIVATE lsgrain::lsgrain Catch2::Catch2)
+find_package(ZLIB REQUIRED)  # the test's own reader of compressed .vtp (test_dem_vtk.cpp)
+target_link_libraries(lsgrain_tests PRIVATE lsgrain::lsgrain Catch2::Catch2 ZLIB::ZLIB)
 target_compile_definitions(lsgrain_tests PRIVATE
   LSGRAIN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
   LSGRAIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -62,6 +63,10 @@ add_test(NAME cli.study_triaxial_plots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/
 set_tests_properties(cli.errors cli.vdb_readers cli.meshlab_apss cli.study cli.study_triaxial_plots PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 add_test(NAME cli.errors_triaxial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors_triaxial.sh $<TARGET_FILE:lsgrain_cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_errors_triaxial)
 set_tests_properties(cli.errors_triaxial PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
+# Headless Blender imports an abraded particle's .vdb and meshes A30.0 (docs/dcc.md); skipped without blender.
+add_test(NAME cli.blender_vdb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/blender_vdb.sh $<TARGET_FILE:lsgrain_cli>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_blender_vdb)
+set_tests_properties(cli.blender_vdb PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 # The sphere control case against YADE on the same protocol (~8 min): a long validation.
 add_test(NAME long:reference.sphere_control_yade COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sphere_control_yade.sh
          $<TARGET_FILE:lsgrain_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sphere_control)

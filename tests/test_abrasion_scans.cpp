@@ -30,14 +30,19 @@ FormChange checkScan(const std::string& path)
     // Redistancing: |grad phi| within 1 +- 0.1 on 95 % of band voxels right after each one.
     double worstUnit = 1.0;
     std::int64_t lastChecked = 0;
-    const auto levels = lsgrain::abradeToLevels(*fresh, o, [&](const lsgrain::FireyFlow& f) {
+    // Checked on a flow of our own stepped to 10 % (abradeToLevels' progress does not show its flow).
+    lsgrain::FireyFlow flow(*fresh, o.flow);
+    lsgrain::Callbacks watch;
+    watch.progress = [&](const lsgrain::Progress&) {
         // every 5th redistancing (the check costs as much as a step)
-        if (f.redistancings() != lastChecked && f.redistancings() % 5 == 0) {
-            worstUnit = std::min(worstUnit, lsgrain::unitGradientFraction(f.grid(), 0.1));
-            lastChecked = f.redistancings();
+        if (flow.redistancings() != lastChecked && flow.redistancings() % 5 == 0) {
+            worstUnit = std::min(worstUnit, lsgrain::unitGradientFraction(flow.grid(), 0.1));
+            lastChecked = flow.redistancings();
         }
-        return true;
-    });
+    };
+    for (double pct : {2.5, 5.0, 10.0}) flow.advanceTo(pct / 100.0, o.tolerancePct / 100.0, watch);
+    CHECK(lastChecked >= 5);  // the check ran
+    const auto levels = lsgrain::abradeToLevels(*fresh, o);
     REQUIRE(levels.size() == 6);
     const auto r0 = lsgrain::measureLevelSet(*levels[0].grid, 2700);
     double prevLoss = 0, prevAlpha = r0.indices.alphaPDeg;

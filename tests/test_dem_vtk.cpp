@@ -13,12 +13,34 @@
 #include <map>
 #include <regex>
 #include <sstream>
+#include <zlib.h>
 
 using namespace lsgrain;
 
 namespace {
 
-/// Minimal reader of our appended-raw .vtp: arrays by name (as doubles), piece counts.
+/// The bytes of one appended array: raw (UInt64 size, bytes), or VTK's vtkZLibDataCompressor
+/// blocks (UInt64 header: blocks, block size, last block size, compressed sizes; zlib streams).
+std::vector<char> arrayBytes(const char* p, bool compressed)
+{
+    auto u64 = [](const char* q) { std::uint64_t x; std::memcpy(&x, q, 8); return x; };
+    if (!compressed) return std::vector<char>(p + 8, p + 8 + u64(p));
+    const std::uint64_t n = u64(p), block = u64(p + 8), last = u64(p + 16);
+    std::vector<char> out;
+    const char* z = p + 24 + 8 * n;
+    for (std::uint64_t k = 0; k < n; ++k) {
+        const std::uint64_t csize = u64(p + 24 + 8 * k);
+        uLongf size = uLongf(k + 1 == n ? last : block);
+        const std::size_t at = out.size();
+        out.resize(at + size);
+        REQUIRE(uncompress(reinterpret_cast<Bytef*>(out.data() + at), &size, reinterpret_cast<const Bytef*>(z), uLong(csize)) == Z_OK);
+        REQUIRE(size == (k + 1 == n ? last : block));
+        z += csize;
+    }
+    return out;
+}
+
+/// Minimal reader of our appended .vtp (raw or zlib-compressed): arrays by name (as doubles), piece counts.
 struct Vtp {
     std::map<std::string, std::vector<double>> arrays;
     long points = 0, polys = 0, lines = 0;
@@ -32,6 +54,7 @@ Vtp readVtp(const std::string& path)
     REQUIRE(start != std::string::npos);
     const std::size_t data = all.find('_', start) + 1;
     const std::string header = all.substr(0, start);
+    const bool compressed = header.find("compressor=\"vtkZLibDataCompressor\"") != std::string::npos;
     Vtp v;
     std::smatch m;
     REQUIRE(std::regex_search(header, m, std::regex("NumberOfPoints=\"(\\d+)\".*NumberOfLines=\"(\\d+)\".*NumberOfPolys=\"(\\d+)\"")));
@@ -40,10 +63,10 @@ Vtp readVtp(const std::string& path)
     for (auto it = std::sregex_iterator(header.begin(), header.end(), tag); it != std::sregex_iterator(); ++it) {
         const std::string type = (*it)[1], name = (*it)[2];
         const std::size_t off = data + std::stoul((*it)[3]);
-        std::uint64_t bytes;
-        std::memcpy(&bytes, all.data() + off, 8);
+        const std::vector<char> raw = arrayBytes(all.data() + off, compressed);
+        const std::size_t bytes = raw.size();
         std::vector<double> out;
-        const char* p = all.data() + off + 8;
+        const char* p = raw.data();
         const std::size_t size = type == "Int32" || type == "Float32" ? 4 : 8;
         // memcpy: the appended data is not aligned for the element type (UB through a cast pointer).
         auto at = [&](auto x, std::size_t k) { std::memcpy(&x, p + k * sizeof x, sizeof x); return double(x); };
@@ -90,6 +113,13 @@ TEST_CASE("VTK snapshots: bodies in world space, contacts as lines with forces, 
 
     const Vtp bodies = readVtp((dir / "bodies_000001.vtp").string());
     const auto& P = bodies.arrays.at("points");
+    // Compact (issue 18): Float32 points, Int32 cells, zlib. Uncompressed it would hold 12 bytes a
+    // point for each of points and velocities and 4 x 3 + 4 + 4 + 4 a triangle.
+    const double fileBytes = double(std::filesystem::file_size(dir / "bodies_000001.vtp"));
+    const double rawBytes = 24.0 * double(bodies.points) + 24.0 * double(bodies.polys);
+    std::printf("VTK snapshots: bodies file %.1f kB for 2 bodies (%.1f kB a body), %.2f of its uncompressed size\n", fileBytes / 1e3,
+                fileBytes / 2e3, fileBytes / rawBytes);
+    CHECK(fileBytes < rawBytes);
     REQUIRE(P.size() == std::size_t(3 * bodies.points));
     REQUIRE(bodies.arrays.at("body").size() == std::size_t(bodies.polys));
     // Each body's vertices lie on its sphere (the mesh of the zero level, within 0.1 voxel).

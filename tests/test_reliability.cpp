@@ -2,15 +2,18 @@
 // staging folders (all or nothing), clean-mesh option checks, the sampler's accessor lifetime.
 #include "support.h"
 
+#include "lsgrain/abrasion/abrade_files.h"
 #include "lsgrain/abrasion/abrade_levels.h"
 #include "lsgrain/io/staging_folder.h"
 #include "lsgrain/io/vdb_file.h"
 #include "lsgrain/levelset/check_level_set.h"
 #include "lsgrain/levelset/from_mesh.h"
 #include "lsgrain/levelset/grid_mass.h"
+#include "lsgrain/mesh/save_mesh.h"
 #include "lsgrain/particle.h"
 #include "lsgrain/shape/measure_level_set.h"
 
+#include <atomic>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -170,4 +173,28 @@ TEST_CASE("a voxel size option gives every particle exactly that voxel", "[relia
     }
     o.voxelSize = -1.0;
     REQUIRE_THROWS_AS(lsgrain::validate(o), lsgrain::Error);
+}
+
+TEST_CASE("a stop in the middle of a parallel batch ends every input cleanly: Interrupted, nothing written", "[reliability][abrasion]")
+{
+    // The stop's exception must not cross TBB's loop: it cancelled the other inputs' nested
+    // algorithms half done (a broken tree, then a segfault in its mass integral; seen from Python).
+    const fs::path d = scratch("stop-batch");
+    std::vector<std::string> in;
+    for (int k = 0; k < 4; ++k) {
+        in.push_back((d / ("s" + std::to_string(k) + ".stl")).string());
+        lsgrain::saveMesh(sphereOfDiameter(0.04 + 0.002 * k, "s").mesh, in.back());
+    }
+    lsgrain::AbradeFilesOptions o;
+    o.abrasion.levelsPct = {5, 10, 20};
+    o.particle.resolution = 24;
+    for (int round = 0; round < 6; ++round) {  // stops at different points of the work
+        std::atomic<int> calls{0};
+        lsgrain::Callbacks cb;
+        cb.progress = [&](const lsgrain::Progress&) { ++calls; };
+        cb.stop = [&, after = 15 + 40 * round] { return calls.load() > after; };
+        const fs::path out = d / ("out" + std::to_string(round));
+        CHECK_THROWS_AS(lsgrain::abradeFiles(in, out.string(), o, cb), lsgrain::Interrupted);
+        CHECK_FALSE(fs::exists(out));
+    }
 }

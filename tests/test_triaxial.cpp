@@ -4,6 +4,7 @@
 #include "support.h"
 #include "lsgrain/error.h"
 #include "lsgrain/io/vdb_file.h"
+#include "lsgrain/micro/contact_snapshot.h"
 #include "lsgrain/triaxial/triaxial_config.h"
 #include "lsgrain/triaxial/triaxial_run.h"
 
@@ -12,6 +13,8 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
 #include <sstream>
 
 using namespace lsgrain;
@@ -96,7 +99,7 @@ TEST_CASE("triaxial on level-set spheres: Love-Weber agrees with the walls at th
     const fs::path d = scratch("spheres");
     const TriaxialConfig c = sphereConfig(d);
     TriaxialRun run(c, (d / "run").string(), false);
-    REQUIRE(run.run());
+    run.run();
     const nlohmann::json s = nlohmann::json::parse(readAll(d / "run" / "summary.json"));
     const auto& ec = s.at("end_of_compression");
     std::printf("spheres (27): e0 %.3f, walls %.4g / %.4g / %.4g Pa, Love-Weber with walls %.4g / %.4g / %.4g, Eq. 7 (body contacts) "
@@ -142,16 +145,18 @@ TEST_CASE("triaxial: a run stopped mid-shear and resumed ends identical to an un
     c.contactsEvery = 2000;  // contact snapshots through the shear, compared below
     {
         TriaxialRun whole(c, (d / "whole").string(), false);
-        REQUIRE(whole.run());
+        whole.run();
     }
     long stoppedAt = 0;
     {
         TriaxialRun part(c, (d / "part").string(), false);
         // Stop in the shear stage, a little after a checkpoint (rows written after it are dropped on resume).
-        REQUIRE_FALSE(part.run({}, [&] { return part.status().stage == 1 && (stoppedAt = part.simulation().steps()) % 1000 == 350; }));
+        Callbacks cb;
+        cb.stop = [&] { return part.status().stage == 1 && (stoppedAt = part.simulation().steps()) % 1000 == 350; };
+        REQUIRE_THROWS_AS(part.run(cb), Interrupted);
     }
     TriaxialRun resumed(c, (d / "part").string(), true);
-    REQUIRE(resumed.run());
+    resumed.run();
     TriaxialRun whole(c, (d / "whole").string(), true);  // the finished run's final checkpoint
     const auto& a = whole.simulation().bodies();
     const auto& b = resumed.simulation().bodies();
@@ -173,4 +178,21 @@ TEST_CASE("triaxial: a run stopped mid-shear and resumed ends identical to an un
     CHECK(names.size() > 6);
     CHECK(partFiles == int(names.size()));
     CHECK(differ == 0);
+    // Bodies with every contact snapshot (issue 18): each snapshot's time is a bodies.pvd time, so
+    // analyze's force chains and the bodies agree on ParaView's time slider; resume keeps the series.
+    const std::string pvd = readAll(d / "whole" / "vtk" / "bodies.pvd");
+    std::set<std::string> times;
+    const std::regex timestep("timestep=\"([^\"]+)\"");
+    for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), timestep); it != std::sregex_iterator(); ++it) times.insert((*it)[1]);
+    int matched = 0, snapshots = 0;
+    for (const auto& n : names) {
+        if (fs::path(n).extension() != ".bin") continue;
+        ++snapshots;
+        char t[64];
+        std::snprintf(t, sizeof t, "%.9g", readContactSnapshot((d / "whole" / "contacts" / n).string()).time);
+        matched += int(times.count(t));
+    }
+    CHECK(snapshots > 3);
+    CHECK(matched == snapshots);
+    CHECK(readAll(d / "part" / "vtk" / "bodies.pvd") == pvd);
 }

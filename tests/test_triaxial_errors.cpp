@@ -61,8 +61,8 @@ TEST_CASE("triaxial set-up: every failing check runs before the run folder exist
     const fs::path d = scratch("setup");
     const TriaxialConfig c = tinyConfig(d);
     const std::string run = (d / "run").string();
-    auto refused = [&](const TriaxialConfig& cc, const std::string& what, const TriaxialSetup& s = {}) {
-        const std::string m = message([&] { TriaxialRun r(cc, run, false, s); });
+    auto refused = [&](const TriaxialConfig& cc, const std::string& what, const Callbacks& cb = {}, const TriaxialSetup& s = {}) {
+        const std::string m = message([&] { TriaxialRun r(cc, run, false, cb, s); });
         INFO(m);
         CHECK(oneLine(m));
         CHECK(m.find(what) != std::string::npos);
@@ -73,13 +73,16 @@ TEST_CASE("triaxial set-up: every failing check runs before the run folder exist
     refused(unstable, "stability limit");
     TriaxialSetup small;
     small.availableMemoryBytes = 1e6;  // 1 MB
-    refused(c, "only 1 MB of memory is available", small);
+    refused(c, "only 1 MB of memory is available", {}, small);
     TriaxialConfig tiny = c;
     tiny.scale = 1e-4;  // 1 mm voxels -> 0.1 um: OpenVDB's "Non-zero scale values required"
     refused(tiny, "sphere.vdb: shapes.scale = 0.0001 gives voxels of 1e-07 m");
-    TriaxialSetup stop;  // a callback that throws (the CLI's Ctrl-C) while placing: nothing written
-    stop.placing = [](std::size_t, std::size_t) { throw Error("interrupted while placing the specimen: nothing written"); };
-    refused(c, "interrupted while placing", stop);
+    Callbacks stop;  // a stop (the CLI's Ctrl-C) while placing: Interrupted, not an Error, and nothing written
+    stop.stop = [] { return true; };
+    CHECK_THROWS_AS(TriaxialRun(c, run, false, stop), Interrupted);
+    CHECK_THROWS_WITH(TriaxialRun(c, run, false, stop), "interrupted while placing the specimen: nothing written");
+    CHECK_FALSE(std::is_base_of<Error, Interrupted>::value);  // a `catch (const Error&)` does not swallow a stop
+    CHECK_FALSE(fs::exists(run));
 
     // The run folder: a file, or under a file; a folder whose `contacts` is a file (a filesystem error while writing).
     std::ofstream(d / "file") << "x";
@@ -95,21 +98,24 @@ TEST_CASE("triaxial set-up: every failing check runs before the run folder exist
 
     // std::bad_alloc and filesystem errors in the set-up and the run come as one-line Errors naming what
     // and where (here thrown by the callbacks, as the allocation or the writer would).
-    TriaxialSetup oom;
-    oom.placing = [](std::size_t, std::size_t) { throw std::bad_alloc(); };
+    Callbacks oom;
+    oom.progress = [](const Progress&) { throw std::bad_alloc(); };
     refused(c, run + ": out of memory while placing 8 bodies", oom);
     TriaxialSetup fsErr;
     fsErr.estimate = [&](const TriaxialEstimate&) {
         throw fs::filesystem_error("write", fs::path(run) / "x", std::make_error_code(std::errc::no_space_on_device));
     };
-    refused(c, run + "/x: No space left on device", fsErr);
+    refused(c, run + "/x: No space left on device", {}, fsErr);
     {
         TriaxialRun r(c, run, false);
-        const std::string w = message([&] {
-            r.run([&](const TriaxialStatus&) { throw fs::filesystem_error("append", fs::path(run) / "timeseries.csv", std::make_error_code(std::errc::io_error)); });
-        });
+        Callbacks ioErr, oomRun;
+        ioErr.progress = [&](const Progress&) {
+            throw fs::filesystem_error("append", fs::path(run) / "timeseries.csv", std::make_error_code(std::errc::io_error));
+        };
+        oomRun.progress = [](const Progress&) { throw std::bad_alloc(); };
+        const std::string w = message([&] { r.run(ioErr); });
         CHECK(w == run + "/timeseries.csv: Input/output error");
-        const std::string o = message([&] { r.run([](const TriaxialStatus&) { throw std::bad_alloc(); }); });
+        const std::string o = message([&] { r.run(oomRun); });
         CHECK(o.find(run + ": out of memory at step ") == 0);
     }
     fs::remove_all(run);
@@ -120,8 +126,13 @@ TEST_CASE("triaxial set-up: every failing check runs before the run folder exist
     std::size_t placed = 0;
     seen.estimate = [&](const TriaxialEstimate& e) { est = e; };
     std::size_t total = 0;
-    seen.placing = [&](std::size_t n, std::size_t all) { placed = n, total = all; };
-    TriaxialRun ok(c, run, false, seen);
+    Callbacks placing;
+    placing.progress = [&](const Progress& p) {
+        CHECK(p.stage == "placing");
+        CHECK(p.unit == "bodies");
+        placed = std::size_t(p.done), total = std::size_t(p.total);
+    };
+    TriaxialRun ok(c, run, false, placing, seen);
     CHECK(est.bodies == 8);
     CHECK(est.memoryBytes() > 1e6);
     CHECK(est.dt == Approx(ok.simulation().dt()).epsilon(1e-12));
@@ -153,14 +164,18 @@ TEST_CASE("triaxial resume: the checkpoint's checksum and config are checked bef
     const fs::path d = scratch("resume");
     TriaxialConfig c = tinyConfig(d);
     const std::string part = (d / "part").string(), cp = part + "/checkpoint.bin";
-    auto stopAt = [](const TriaxialRun& r, long n) { return [&r, n] { return r.simulation().steps() == n; }; };
+    auto stopAt = [](const TriaxialRun& r, long n) {
+        Callbacks cb;
+        cb.stop = [&r, n] { return r.simulation().steps() == n; };
+        return cb;
+    };
     {
         TriaxialRun whole(c, (d / "whole").string(), false);
-        REQUIRE_FALSE(whole.run({}, stopAt(whole, 600)));
+        REQUIRE_THROWS_AS(whole.run(stopAt(whole, 600)), Interrupted);
     }
     {
         TriaxialRun p(c, part, false);
-        REQUIRE_FALSE(p.run({}, stopAt(p, 300)));
+        REQUIRE_THROWS_AS(p.run(stopAt(p, 300)), Interrupted);
     }
     const std::string good = readAll(cp), csv = readAll(part + "/timeseries.csv");
     REQUIRE(good.size() > 4000);
@@ -209,7 +224,7 @@ TEST_CASE("triaxial resume: the checkpoint's checksum and config are checked bef
         CHECK(r.simulation().steps() == 300);
     }
     TriaxialRun r(c, part, true);
-    REQUIRE_FALSE(r.run({}, stopAt(r, 600)));
+    REQUIRE_THROWS_AS(r.run(stopAt(r, 600)), Interrupted);
     TriaxialRun whole(c, (d / "whole").string(), true);
     const auto& a = whole.simulation().bodies();
     const auto& b = r.simulation().bodies();

@@ -10,6 +10,7 @@
 
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -73,8 +74,8 @@ TEST_CASE("study: two levels end to end, the table is each level's own summaries
         CHECK(row["phi_p_deg"] == s["phi_peak_deg"]);
         CHECK(row["phi_c_deg"] == s["critical_state"]["phi_c_deg"]);
         CHECK(row["e_c"] == s["critical_state"]["e_c"]);
-        CHECK(row["q_over_p_c_walls"] == s["critical_state"]["q_over_p_c"]);
-        CHECK(row["q_over_p_c_bodies"] == a["critical_state"]["q_over_p"]);
+        CHECK(row["q_over_p_c_with_walls"] == s["critical_state"]["q_over_p_c_with_walls"]);
+        CHECK(row["q_over_p_c_bodies"] == a["critical_state"]["q_over_p_bodies"]);
         CHECK(row["I_m_c"] == a["critical_state"]["I_m"]);
         for (const char* k : {"a_c", "a_n", "a_t", "a_cf", "a_s"}) CHECK(row[std::string(k) + "_c"] == a["critical_state"][k]);
         CHECK(row["w_0_10_c"] == a["critical_state"]["w_0_10"]);
@@ -102,8 +103,23 @@ TEST_CASE("study: stopped in the second level and resumed, the table equals an u
     int calls = 0;
     bool inSecond = false;
     cb.stop = [&] { return inSecond && ++calls > 30; };  // polled every step: 30 steps into level 2's run
-    auto progress = [&](const TriaxialStudyProgress& p) { inSecond = p.level == 1 && p.stage != "abrasion"; };
-    REQUIRE_THROWS_AS(runTriaxialStudy(cfg, (d / "cut").string(), false, cb, progress), Interrupted);
+    std::vector<std::string> stages;  // the study's progress: abrasion per shape, then stages per level
+    cb.progress = [&](const Progress& p) {
+        inSecond = p.item == "A20.0" && p.stage != "abrasion";
+        if (stages.empty() || stages.back() != p.item + " " + p.stage) stages.push_back(p.item + " " + p.stage);
+    };
+    REQUIRE_THROWS_AS(runTriaxialStudy(cfg, (d / "cut").string(), false, cb), Interrupted);
+    auto has = [&](const std::string& s) { return std::find(stages.begin(), stages.end(), s) != stages.end(); };
+    std::string seen;
+    for (const auto& s : stages) seen += s + "; ";
+    INFO(seen);
+    REQUIRE(!stages.empty());
+    CHECK(stages.front().find(" abrasion") != std::string::npos);  // the shape files first
+    CHECK(has("A00.0 placing"));
+    CHECK(has("A00.0 compression"));
+    CHECK(has("A00.0 shear"));
+    CHECK(has("A00.0 analysis"));
+    CHECK(has("A20.0 placing"));
     REQUIRE(fs::exists(d / "cut" / "A00.0" / "analysis" / "summary.json"));
     REQUIRE(!fs::exists(d / "cut" / "levels.csv"));
     runTriaxialStudy(cfg, (d / "cut").string(), true);

@@ -47,12 +47,8 @@ void addAbradeCommand(CLI::App& app)
         o.load = args->particle.load();
         o.meshFormat = args->meshFormat;
         o.skipBad = args->skipBad;
-        Progress progress("abrade", args->inputs.size());
-        Callbacks cb;
-        cb.warn = printWarning;
-        cb.status = [&](const std::string& s) { progress.show(s); };
-        cb.itemDone = [&](const std::string& s) { progress.step(s); };
-        cb.stop = interrupted;
+        ProgressLine progress("abrade", args->inputs.size());
+        const Callbacks cb = terminalCallbacks(progress);
         const AbradeFilesResult r = abradeFiles(args->inputs, args->out, o, cb);
         std::cerr << "lsgrain: abraded " << r.written.size() << " particle(s) to " << o.abrasion.levelsPct.size()
                   << " levels; table " << args->out << "/abrasion.csv\n";

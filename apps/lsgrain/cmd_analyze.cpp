@@ -20,10 +20,8 @@ void addAnalyzeCommand(CLI::App& app)
     cmd->add_flag("--no-vtk", [o](std::int64_t) { o->vtk = false; }, "skip the force-chain .vtp files");
     cmd->add_option("--critical-strain", o->critStrain, "critical state: mean over snapshots with eps1 >= this (-)")->check(CLI::Range(0.0, 0.99));
     cmd->callback([run, o] {
-        Progress progress("analyze", 0);
-        const AnalyzeResult r = analyzeRun(*run, *o, [&](int done, int total) {
-            progress.show("snapshot " + std::to_string(done) + " of " + std::to_string(total));
-        });
+        ProgressLine progress("analyze", 0);
+        const AnalyzeResult r = analyzeRun(*run, *o, terminalCallbacks(progress));
         std::printf("analyze: %d snapshots (%d in the critical state) -> %s/micro_snapshots.csv, normals.csv, summary.json%s\n", r.snapshots,
                     r.critical, r.out.c_str(), o->vtk ? ", force_chains.pvd" : "");
     });

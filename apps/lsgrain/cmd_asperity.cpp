@@ -54,7 +54,7 @@ void addAsperityCommand(CLI::App& app)
             radius[v] = 1.0 / value[v];  // signed; +-inf where flat
             undefined += !std::isfinite(value[v]);
         }
-        writePlyWithScalars(args->out, lm.mesh, {{"curvature", value}, {"r_a", radius}});
+        writePlyWithScalars(args->out, lm.mesh, {{"curvature", value}, {"r_a", radius}}, "curvature");
         std::printf("lsgrain: %s: %zu vertices, mean vertex radius %.3g m, concave fraction %.3f%s; wrote %s\n",
                     args->input.c_str(), value.size(), c.meanRadius, concaveFraction(c),
                     undefined ? (", " + std::to_string(undefined) + " vertices undefined (NaN)").c_str() : "",

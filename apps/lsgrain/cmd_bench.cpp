@@ -102,13 +102,9 @@ void addAbrasionBench(CLI::App& bench)
         AbrasionOptions o;
         o.flow = *flow;
         const auto t0 = std::chrono::steady_clock::now();
-        std::uint64_t updates = 0;
-        std::int64_t redist = 0;
-        const auto levels = abradeToLevels(*cube, o, [&](const FireyFlow& f) {
-            updates = f.voxelUpdates();
-            redist = f.redistancings();
-            return true;
-        });
+        const auto levels = abradeToLevels(*cube, o);
+        const std::uint64_t updates = levels.back().voxelUpdates;
+        const std::int64_t redist = levels.back().redistancings;
         const double wall = seconds(t0);
         // Gauss-Bonnet: a convex body loses volume at 4 pi b, so 30 % takes 0.3 V0 / (4 pi b).
         const double V0 = massProperties(*cube, 1.0).volume;

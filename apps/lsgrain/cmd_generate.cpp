@@ -35,7 +35,7 @@ void addGenerateCommand(CLI::App& app)
         args->o.dMax = args->dMaxMm * 1e-3;
         const auto particles = generateBallast(args->o);
         std::filesystem::create_directories(args->out);
-        Progress progress("generate", particles.size());
+        ProgressLine progress("generate", particles.size());
         for (std::size_t i = 0; i < particles.size(); ++i) {
             throwIfInterrupted();
             char name[64];

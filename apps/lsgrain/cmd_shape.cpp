@@ -42,11 +42,8 @@ void addShapeCommand(CLI::App& app)
             throw Error(args->csv + ": given as both --csv and --json");
         MeasureFilesOptions o;
         o.particle = opts, o.load = load, o.skipBad = args->skipBad;
-        Progress progress("shape", in.size());
-        Callbacks cb;
-        cb.warn = printWarning;
-        cb.itemDone = [&](const std::string& stem) { progress.step(stem); };
-        cb.stop = [] { return interrupted(); };
+        ProgressLine progress("shape", in.size());
+        const Callbacks cb = terminalCallbacks(progress);
         const std::vector<ShapeRecord> good = measureFiles(in, o, cb).rows;
         if (!args->csv.empty()) writeShapeCsv(args->csv, good);
         if (!args->json.empty()) writeShapeJson(args->json, good);

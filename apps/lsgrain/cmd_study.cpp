@@ -42,12 +42,8 @@ void addStudyCommand(CLI::App& app)
         validateLevels(o.study.abrasion.levelsPct);  // option errors before a folder's (studyFiles checks again)
         validate(o.study.apss);
         const auto in = expandMeshInputs(args->inputs);
-        Progress progress("study", in.size());
-        Callbacks cb;
-        cb.warn = printWarning;
-        cb.status = [&](const std::string& s) { progress.show(s); };
-        cb.itemDone = [&](const std::string& stem) { progress.step(stem); };
-        cb.stop = [] { return interrupted(); };
+        ProgressLine progress("study", in.size());
+        const Callbacks cb = terminalCallbacks(progress);
         const StudyFilesResult r = studyFiles(args->inputs, args->out, o, cb);
         const auto& levels = o.study.abrasion.levelsPct;
         std::cerr << "lsgrain: studied " << r.inputs.size() << " particle(s) at " << levels.size() + 1

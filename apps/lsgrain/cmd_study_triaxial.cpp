@@ -23,18 +23,13 @@ void addStudyTriaxialCommand(CLI::App& study)
     cmd->add_flag("--resume", args->resume, "continue a stopped study (finished levels kept, the running one resumes)");
     cmd->callback([args] {
         const TriaxialStudyConfig config = readTriaxialStudyConfig(args->config);
-        Progress progress("study", config.levelsPct.size());
-        Callbacks cb;
-        cb.warn = printWarning;
-        cb.status = [&](const std::string& s) { progress.show(s); };
-        cb.stop = interrupted;
-        const auto r = runTriaxialStudy(config, args->out, args->resume, cb, [&](const TriaxialStudyProgress& p) {
-            char buf[200], left[48] = "";
-            if (p.remainingSeconds >= 0) std::snprintf(left, sizeof left, ", study %.0f min left", p.remainingSeconds / 60);
-            std::snprintf(buf, sizeof buf, "level %d/%d A_l %.1f %%: %s, eps1 %.3f%s", p.level + 1, p.levels, p.levelPct, p.stage.c_str(),
-                          p.axialStrain, left);
-            progress.show(buf);
-        });
+        ProgressLine progress("study", config.levelsPct.size());
+        TriaxialStudyResult r;
+        try {
+            r = runTriaxialStudy(config, args->out, args->resume, terminalCallbacks(progress));
+        } catch (const Interrupted& e) {
+            throw Interrupted(std::string(e.what()) + " (--resume)");
+        }
         std::cerr << "lsgrain: study of " << r.rows.size() << " levels in " << args->out << ": levels.csv, levels.json; figures: "
                   << "/usr/bin/python3 scripts/plot_study_triaxial.py " << args->out << "\n";
     });

@@ -21,31 +21,21 @@ void runTriaxial(const std::string& config, const std::string& out, bool resume)
     if (!resume && std::filesystem::exists(out + "/checkpoint.bin"))
         throw Error(out + ": holds a run already (use --resume, or another folder)");
     installInterruptHandler();
-    Progress progress("triaxial", 0);
+    ProgressLine progress("triaxial", 0);
+    const Callbacks cb = terminalCallbacks(progress);
     TriaxialSetup setup;  // the set-up's checks all run before the run folder is made (triaxial_run.h)
-    setup.warn = printWarning;
     setup.estimate = [&progress](const TriaxialEstimate& e) {  // a warning when long, else the progress line
         if (e.shearSeconds > 600) printWarning("triaxial: " + describe(e) + " (docs/triaxial.md)");
         else progress.show(describe(e));
     };
-    setup.placing = [&progress](std::size_t placed, std::size_t total) {
-        if (interrupted()) throw Error("interrupted while placing the specimen: nothing written");
-        progress.show("placing the specimen: " + std::to_string(placed) + " of " + std::to_string(total) + " bodies");
-    };
-    TriaxialRun run(c, out, resume, setup);
+    TriaxialRun run(c, out, resume, cb, setup);
     const long steps0 = run.status().steps;
     const auto t0 = std::chrono::steady_clock::now();
-    const char* stages[] = {"isotropic compression", "triaxial shear", "done"};
-    const bool done = run.run(
-        [&](const TriaxialStatus& s) {
-            char line[200];
-            std::snprintf(line, sizeof line, "%s, step %ld, eps1 %.4f, p %.4g Pa, %.0f steps/s%s", stages[s.stage], s.steps, s.axialStrain,
-                          s.meanStress, s.stepsPerSecond,
-                          s.remainingSeconds >= 0 ? (", " + std::to_string(long(s.remainingSeconds)) + " s left").c_str() : "");
-            progress.show(line);
-        },
-        [] { return interrupted(); });
-    if (!done) throw Error("interrupted at step " + std::to_string(run.status().steps) + ": checkpoint written, continue with --resume");
+    try {
+        run.run(cb);
+    } catch (const Interrupted&) {
+        throw Interrupted("interrupted at step " + std::to_string(run.status().steps) + ": checkpoint written, continue with --resume");
+    }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double n = double(run.simulation().bodies().size()), steps = double(run.status().steps - steps0);
     const TriaxialResult r = run.result();

@@ -43,6 +43,9 @@ int main(int argc, char** argv)
         // --help and --version end here with 0; every bad option is exit 1 (docs/cli.md), not
         // CLI11's own codes (104-114).
         return app.exit(e) == 0 ? 0 : 1;
+    } catch (const lsgrain::Interrupted& e) {  // Ctrl-C or SIGTERM: what was kept, exit 128 + SIGINT
+        std::fprintf(stderr, "lsgrain: %s\n", e.what());
+        return 130;
     } catch (const lsgrain::Error& e) {
         std::fprintf(stderr, "lsgrain: error: %s\n", e.what());
         return lsgrain::cli::interrupted() ? 130 : 1;

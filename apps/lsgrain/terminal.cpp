@@ -25,7 +25,7 @@ bool interrupted() { return g_interrupted != 0; }
 
 void throwIfInterrupted()
 {
-    if (interrupted()) throw Error("interrupted: no output written");
+    if (interrupted()) throw Interrupted("interrupted: no output written");
 }
 
 void printWarning(const std::string& msg)
@@ -34,17 +34,17 @@ void printWarning(const std::string& msg)
     std::fprintf(stderr, "lsgrain: warning: %s\n", msg.c_str());
 }
 
-Progress::Progress(std::string what, std::size_t total)
+ProgressLine::ProgressLine(std::string what, std::size_t total)
     : what_(std::move(what)), total_(total), tty_(::isatty(STDERR_FILENO) == 1)
 {
 }
 
-Progress::~Progress()
+ProgressLine::~ProgressLine()
 {
     if (tty_ && (done_ > 0 || lastShow_ > 0.0)) std::fprintf(stderr, "\n");  // errors and summaries start on their own line
 }
 
-void Progress::step(const std::string& item)
+void ProgressLine::step(const std::string& item)
 {
     const std::size_t k = ++done_;
     if (!tty_) return;
@@ -53,7 +53,7 @@ void Progress::step(const std::string& item)
     std::fflush(stderr);
 }
 
-void Progress::show(const std::string& text)
+void ProgressLine::show(const std::string& text)
 {
     if (!tty_) return;
     std::lock_guard<std::mutex> lock(g_ioMutex);
@@ -62,6 +62,16 @@ void Progress::show(const std::string& text)
     lastShow_ = now;
     std::fprintf(stderr, "\r\033[K%s [%zu/%zu done] %s", what_.c_str(), done_.load(), total_, text.c_str());
     std::fflush(stderr);
+}
+
+Callbacks terminalCallbacks(ProgressLine& line)
+{
+    Callbacks cb;
+    cb.warn = printWarning;
+    cb.progress = [&line](const lsgrain::Progress& p) { line.show(p.text); };
+    cb.itemDone = [&line](const std::string& item) { line.step(item); };
+    cb.stop = interrupted;
+    return cb;
 }
 
 }  // namespace lsgrain::cli

@@ -2,6 +2,8 @@
 // SIGINT/SIGTERM turned into a flag that long loops poll (outputs are written atomically, so an
 // interrupt leaves none half-written).
 #pragma once
+#include "lsgrain/progress.h"
+
 #include <atomic>
 #include <string>
 
@@ -9,15 +11,15 @@ namespace lsgrain::cli {
 
 void installInterruptHandler();
 bool interrupted();
-/// Throws lsgrain::Error("interrupted") when SIGINT/SIGTERM arrived.
+/// Throws lsgrain::Interrupted("interrupted: no output written") when SIGINT/SIGTERM arrived.
 void throwIfInterrupted();
 
 void printWarning(const std::string& msg);
 
-class Progress {
+class ProgressLine {
 public:
-    Progress(std::string what, std::size_t total);
-    ~Progress();
+    ProgressLine(std::string what, std::size_t total);
+    ~ProgressLine();
     void step(const std::string& item);  ///< one item done (thread-safe)
     void show(const std::string& text);  ///< status of work in progress, at most 5 per second (thread-safe)
 private:
@@ -27,5 +29,8 @@ private:
     std::atomic<std::size_t> done_{0};
     bool tty_;
 };
+
+/// The library's callbacks for a command: warnings printed, progress on `line`, stop on Ctrl-C.
+Callbacks terminalCallbacks(ProgressLine& line);
 
 }  // namespace lsgrain::cli

@@ -23,7 +23,7 @@ print(f"{fresh.name}: D_eq {fresh.deq_m * 1e3:.1f} mm, F {fresh.flakiness:.2f}, 
 
 # Abrade it by Firey's law to the paper's levels, measuring each.
 levels = lsgrain.abrade_to_levels(particle, [2.5, 5, 10, 20, 30],
-                                  progress=lambda loss, t, steps: print(f"\r  mass loss {loss:6.2%}", end=""))
+                                  progress=lambda p: print(f"\r  {p.text}", end=""))
 print()
 records = [lsgrain.measure(level.grid) for level in levels]
 for level, r in zip(levels, records):

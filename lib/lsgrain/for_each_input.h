@@ -3,7 +3,8 @@
 // callbacks.done. An lsgrain::Error from input i becomes "FILE: message" at i of the result (the
 // message as is when it already names the file), std::bad_alloc "FILE: out of memory while
 // ACTIVITY (lower the resolution)"; "" where the input succeeded. The caller decides what to do
-// with the failures (stop the batch or skip them).
+// with the failures (stop the batch or skip them). A stop (Interrupted) ends every input and is
+// thrown once the loop has ended; so is any other exception (nothing escapes a TBB body).
 #pragma once
 #include "lsgrain/progress.h"
 

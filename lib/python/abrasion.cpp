@@ -26,21 +26,6 @@ FireyOptions flowOptions(double b, double cfl)
     return o;
 }
 
-// Calls progress at most every 0.2 s (and never after a stop).
-class Throttle {
-public:
-    bool due()
-    {
-        const auto now = std::chrono::steady_clock::now();
-        if (now - last_ < std::chrono::milliseconds(200)) return false;
-        last_ = now;
-        return true;
-    }
-
-private:
-    std::chrono::steady_clock::time_point last_{};
-};
-
 }  // namespace
 
 void bindStudy(py::module_& m);
@@ -63,14 +48,16 @@ void bindAbrasion(py::module_& m)
             py::arg("max_dt_s") = std::numeric_limits<double>::infinity(), "One explicit step; returns the dt taken, s.")
         .def(
             "advance_to",
-            [](FireyFlow& f, double fraction, double tolerance) {
+            [](FireyFlow& f, double fraction, double tolerance, const py::object& progress) {
                 if (!(fraction >= 0 && fraction < 1)) throw Error("advance_to: mass loss " + num(fraction) + " is not in [0, 1)");
                 LongCall call;
-                call.run<void>([&] { f.advanceTo(fraction, tolerance, [&] { return !call.stopping(); }); });
+                const Callbacks cb = call.callbacks(progress);
+                call.run<void>([&] { f.advanceTo(fraction, tolerance, cb); });
             },
-            py::arg("mass_loss"), py::arg("tolerance") = 1e-4,
-            "Step until the mass loss (a fraction, 0..1) is reached within tolerance. Releases the GIL;\n"
-            "Ctrl-C raises KeyboardInterrupt (the flow stays at its last whole step).")
+            py::arg("mass_loss"), py::arg("tolerance") = 1e-4, py::arg("progress") = py::none(),
+            "Step until the mass loss (a fraction, 0..1) is reached within tolerance. progress(p: Progress),\n"
+            "at most every 0.2 s: p.done of p.total in '% mass loss'. Releases the GIL; Ctrl-C raises\n"
+            "KeyboardInterrupt (the flow stays at its last whole step).")
         .def("redistance", &FireyFlow::redistance)
         .def_property_readonly("mass_loss", &FireyFlow::massLoss, "1 - V/V0 (a fraction)")
         .def_property_readonly("time_s", &FireyFlow::time)
@@ -93,25 +80,20 @@ void bindAbrasion(py::module_& m)
     m.def(
         "abrade_to_levels",
         [](const Grid& g, const std::vector<double>& levels, double tolerancePct, double b, double cfl,
-           const std::function<void(double, double, std::int64_t)>& progress) {
+           const py::object& progress) {
             AbrasionOptions o;
             o.levelsPct = levels, o.tolerancePct = tolerancePct, o.flow = flowOptions(b, cfl);
             validateLevels(o.levelsPct);
             LongCall call;
-            Throttle throttle;
-            return call.run<std::vector<AbrasionLevel>>([&] {
-                return abradeToLevels(*g.grid, o, [&](const FireyFlow& f) {
-                    if (progress && throttle.due()) call.call([&] { progress(f.massLoss(), f.time(), f.steps()); });
-                    return !call.stopping();
-                });
-            });
+            const Callbacks cb = call.callbacks(progress);
+            return call.run<std::vector<AbrasionLevel>>([&] { return abradeToLevels(*g.grid, o, cb); });
         },
         py::arg("grid"), py::arg("levels_pct") = std::vector<double>{2.5, 5, 10, 20, 30}, py::arg("tolerance_pct") = 0.01,
-        py::arg("b_m3_per_s") = 1.0, py::arg("cfl") = 0.4, py::arg("progress") = nullptr,
+        py::arg("b_m3_per_s") = 1.0, py::arg("cfl") = 0.4, py::arg("progress") = py::none(),
         "Abrade a particle to each mass-loss level (%, increasing, in (0, 100)). Returns the fresh\n"
-        "particle (A00.0) then one AbrasionLevel per level, grids named A02.5 etc. progress(mass_loss,\n"
-        "time_s, steps), if given, is called at most every 0.2 s. Releases the GIL; Ctrl-C raises\n"
-        "KeyboardInterrupt.");
+        "particle (A00.0) then one AbrasionLevel per level, grids named A02.5 etc. progress(p: Progress),\n"
+        "if given, at most every 0.2 s: p.stage 'abrasion', p.done of p.total (the last level) in\n"
+        "'% mass loss'. Releases the GIL; Ctrl-C raises KeyboardInterrupt.");
 
     bindStudy(m);
 
@@ -119,23 +101,14 @@ void bindAbrasion(py::module_& m)
         "abrade_files",
         [](const std::vector<std::string>& inputs, const std::string& outDir, const std::vector<double>& levels,
            int resolution, double voxelSize, const std::string& units, const std::string& meshFormat, bool skipBad,
-           const std::function<void(const std::string&)>& progress) {
+           const py::object& progress) {
             AbradeFilesOptions o;
             o.abrasion.levelsPct = levels;
             o.particle.resolution = resolution, o.particle.voxelSize = voxelSize;
             o.load.units = parseLengthUnit(units);
             o.meshFormat = meshFormat, o.skipBad = skipBad;
             LongCall call;
-            Throttle throttle;
-            Callbacks cb;
-            cb.warn = call.warnings();
-            cb.stop = call.stopFlag();
-            if (progress) {
-                cb.status = [&](const std::string& s) {
-                    if (throttle.due()) call.call([&] { progress(s); });
-                };
-                cb.itemDone = [&](const std::string& s) { call.call([&] { progress(s); }); };
-            }
+            const Callbacks cb = call.callbacks(progress);
             const AbradeFilesResult r = call.run<AbradeFilesResult>([&] { return abradeFiles(inputs, outDir, o, cb); });
             py::list rows;
             for (const AbrasionRow& row : r.rows) {
@@ -150,11 +123,12 @@ void bindAbrasion(py::module_& m)
         },
         py::arg("inputs"), py::arg("out_dir"), py::arg("levels_pct") = std::vector<double>{2.5, 5, 10, 20, 30},
         py::arg("resolution") = 50, py::arg("voxel_size_m") = 0.0, py::arg("units") = "m", py::arg("mesh_format") = "stl",
-        py::arg("skip_bad") = false, py::arg("progress") = nullptr,
+        py::arg("skip_bad") = false, py::arg("progress") = py::none(),
         "What `lsgrain abrade` does: every input (mesh or .vdb) abraded to every level and written to\n"
         "out_dir (VDB, one mesh per level, abrasion.csv/json), all or nothing. Returns {'rows': [dict\n"
-        "per particle and level], 'written': [stems], 'skipped': ['FILE: problem']}. progress(str) is\n"
-        "called with status lines. Releases the GIL; Ctrl-C raises KeyboardInterrupt and writes nothing.");
+        "per particle and level], 'written': [stems], 'skipped': ['FILE: problem']}. progress(p: Progress):\n"
+        "the abrasion of each file (p.item its stem), and each finished file (p.stage 'finished').\n"
+        "Releases the GIL; Ctrl-C raises KeyboardInterrupt and writes nothing.");
 }
 
 void bindStudy(py::module_& m)
@@ -178,46 +152,40 @@ void bindStudy(py::module_& m)
 
     m.def(
         "study_particle",
-        [](const Grid& g, const std::vector<double>& levels, double filterScale, double density) {
+        [](const Grid& g, const std::vector<double>& levels, double filterScale, double density, const py::object& progress) {
             StudyOptions o;
             o.abrasion.levelsPct = levels, o.apss.filterScale = filterScale, o.density = density;
             validateLevels(o.abrasion.levelsPct);
             validate(o.apss);
             LongCall call;
-            ParticleStudy s = call.run<ParticleStudy>([&] {
-                return studyParticle(*g.grid, o, [&](const FireyFlow&) { return !call.stopping(); });
-            });
+            const Callbacks cb = call.callbacks(progress);
+            ParticleStudy s = call.run<ParticleStudy>([&] { return studyParticle(*g.grid, o, cb); });
             return s.levels;
         },
         py::arg("grid"), py::arg("levels_pct") = std::vector<double>{2.5, 5, 10, 20, 30}, py::arg("filter_scale") = 10.0,
-        py::arg("density_kg_m3") = 2700.0,
+        py::arg("density_kg_m3") = 2700.0, py::arg("progress") = py::none(),
         "The shape study of one particle (what `lsgrain study shapes` does per file): abrade to each\n"
         "level and measure the shape and the APSS asperity radii there. Returns [StudyLevel], fresh first.\n"
-        "Releases the GIL; Ctrl-C raises KeyboardInterrupt.");
+        "progress(p: Progress) as abrade_to_levels. Releases the GIL; Ctrl-C raises KeyboardInterrupt.");
 
     m.def(
         "study_shapes",
         [](const std::vector<std::string>& inputs, const std::string& outDir, const std::vector<double>& levels,
-           int resolution, const std::string& units, const std::string& grading, const std::function<void(const std::string&)>& progress) {
+           int resolution, const std::string& units, const std::string& grading, const py::object& progress) {
             StudyFilesOptions o;
             o.study.abrasion.levelsPct = levels;
             o.particle.resolution = resolution;
             o.load.units = parseLengthUnit(units);
             o.gradingFile = grading;
             LongCall call;
-            Throttle throttle;
-            Callbacks cb;
-            cb.warn = call.warnings();
-            cb.stop = call.stopFlag();
-            if (progress) cb.status = [&](const std::string& s) {
-                if (throttle.due()) call.call([&] { progress(s); });
-            };
+            const Callbacks cb = call.callbacks(progress);
             return call.run<StudyFilesResult>([&] { return studyFiles(inputs, outDir, o, cb); }).inputs;
         },
         py::arg("inputs"), py::arg("out_dir"), py::arg("levels_pct") = std::vector<double>{2.5, 5, 10, 20, 30},
-        py::arg("resolution") = 50, py::arg("units") = "m", py::arg("grading") = "", py::arg("progress") = nullptr,
+        py::arg("resolution") = 50, py::arg("units") = "m", py::arg("grading") = "", py::arg("progress") = py::none(),
         "What `lsgrain study shapes` does: the study tables, meshes and settings.json in out_dir, all\n"
-        "or nothing. Returns the files studied (folders expanded).");
+        "or nothing. Returns the files studied (folders expanded). progress(p: Progress) as abrade_files.\n"
+        "Releases the GIL; Ctrl-C raises KeyboardInterrupt and writes nothing.");
 }
 
 }  // namespace lsgrain::python

@@ -204,21 +204,21 @@ void bindGrid(py::module_& m)
     m.def(
         "measure_files",
         [](const std::vector<std::string>& inputs, const std::string& units, int resolution, double voxelSize, double density,
-           bool skipBad) {
+           bool skipBad, const py::object& progress) {
             MeasureFilesOptions o;
             o.particle = particleOptions(resolution, voxelSize, 5.0, density, 1.5);
             o.load.units = parseLengthUnit(units);
             o.skipBad = skipBad;
             LongCall call;
-            Callbacks cb;
-            cb.warn = call.warnings();
-            cb.stop = call.stopFlag();
+            const Callbacks cb = call.callbacks(progress);
             return call.run<MeasureFilesResult>([&] { return measureFiles(inputs, o, cb); }).rows;
         },
         py::arg("inputs"), py::arg("units") = "m", py::arg("resolution") = 50, py::arg("voxel_size_m") = 0.0,
-        py::arg("density_kg_m3") = 2700.0, py::arg("skip_bad") = false,
+        py::arg("density_kg_m3") = 2700.0, py::arg("skip_bad") = false, py::arg("progress") = py::none(),
         "What `lsgrain shape FILES...` measures, in parallel: [ShapeRecord] in input order. A bad input\n"
-        "raises lsgrain.Error, or with skip_bad=True is skipped with a warning.");
+        "raises lsgrain.Error, or with skip_bad=True is skipped with a warning. progress(p: Progress):\n"
+        "each finished file (p.stage 'finished', p.item its stem). Releases the GIL; Ctrl-C raises\n"
+        "KeyboardInterrupt.");
 }
 
 }  // namespace lsgrain::python

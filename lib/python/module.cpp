@@ -191,13 +191,29 @@ PYBIND11_MODULE(lsgrain, m)
     m.attr("__version__") = LSGRAIN_VERSION;
     static py::exception<lsgrain::Error> error(m, "Error", PyExc_RuntimeError);
     error.doc() = "An lsgrain error: one line naming the file and the problem (as the CLI prints it).";
+    // A stop the library reports (lsgrain::Interrupted) reaches Python as KeyboardInterrupt: the
+    // only stops are Python's own (Ctrl-C, or a callback's exception, which is raised instead).
+    static py::exception<lsgrain::Interrupted> interrupted(m, "Interrupted", PyExc_KeyboardInterrupt);
+    interrupted.doc() = "A long call stopped on request (a KeyboardInterrupt); the message says what was kept.";
     py::register_exception_translator([](std::exception_ptr p) {
         try {
             if (p) std::rethrow_exception(p);
         } catch (const lsgrain::Error& e) {
             error(e.what());
+        } catch (const lsgrain::Interrupted& e) {
+            interrupted(e.what());
         }
     });
+    py::class_<lsgrain::Progress>(m, "Progress",
+                                  "Where a long call stands, as its progress callback receives it (lsgrain/progress.h).")
+        .def_readonly("stage", &lsgrain::Progress::stage, "'abrasion', 'placing', 'compression', 'shear', 'analysis', 'finished'")
+        .def_readonly("item", &lsgrain::Progress::item, "the file stem or the level ('A20.0') worked on; '' for the only one")
+        .def_readonly("done", &lsgrain::Progress::done, "how far, in unit")
+        .def_readonly("total", &lsgrain::Progress::total, "the end, in unit (0: unknown)")
+        .def_readonly("unit", &lsgrain::Progress::unit, "'% mass loss', '% axial strain', 'steps', 'bodies', 'snapshots', 'levels'")
+        .def_readonly("remaining_s", &lsgrain::Progress::remainingSeconds, "wall-clock estimate, s (-1: unknown)")
+        .def_readonly("text", &lsgrain::Progress::text, "all of it as one line (what the CLI shows)")
+        .def("__repr__", [](const lsgrain::Progress& p) { return "<lsgrain.Progress " + p.text + ">"; });
     lsgrain::python::bindMesh(m);
     lsgrain::python::bindGrid(m);
     lsgrain::python::bindAbrasion(m);

@@ -1,13 +1,16 @@
 // Shared pieces of the Python module (docs/python.md): how long calls run, how warnings and
 // progress reach Python, and the one grid type the bindings pass around.
 //
-// Long calls (FireyFlow.advance_to, abrade_to_levels, abrade_files) run on a worker thread with
-// the GIL released. The calling thread wakes every 50 ms, takes the GIL and runs Python's signal
-// handlers: Ctrl-C (KeyboardInterrupt) or an exception from a progress callback asks the work to
-// stop through its stop flag, and is raised once the work has ended (it leaves no partial files:
-// the library's batch rule). Warnings go to Python's `warnings` module.
+// Long calls (advance_to, abrade_to_levels, study_particle, abrade_files, study_shapes,
+// measure_files, triaxial, study_triaxial, analyze) run on a worker thread with the GIL released.
+// The calling thread wakes every 50 ms, takes the GIL and runs Python's signal handlers: Ctrl-C
+// (KeyboardInterrupt) or an exception from a progress callback asks the work to stop through the
+// library's stop flag (lsgrain/progress.h), and is raised once the work has ended (it leaves no
+// partial files: the library's batch rule). Warnings go to Python's `warnings` module; progress
+// to one callback, progress(p: lsgrain.Progress), at most every 0.2 s.
 #pragma once
 #include "lsgrain/error.h"
+#include "lsgrain/progress.h"
 #include "lsgrain/shape/shape_record.h"
 
 #include <pybind11/pybind11.h>
@@ -59,6 +62,31 @@ public:
         };
     }
 
+    /// The library's callbacks for this call: warnings, a stop on Ctrl-C, and `progress` (None, or
+    /// a callable taking an lsgrain.Progress) at most every 0.2 s or when the stage or item
+    /// changes, and once per finished item (stage "finished"). `progress` must outlive the call (it is the binding's argument).
+    Callbacks callbacks(const py::object& progress)
+    {
+        Callbacks cb;
+        cb.warn = warnings();
+        cb.stop = stopFlag();
+        if (progress.is_none()) return cb;
+        const py::object* fn = &progress;  // never copied off the GIL
+        cb.progress = [this, fn](const Progress& p) {
+            call([&] {
+                const auto now = std::chrono::steady_clock::now();
+                const std::string where = p.item + "\n" + p.stage;
+                if (now - last_ < std::chrono::milliseconds(200) && where == lastWhere_) return;
+                last_ = now, lastWhere_ = where;
+                (*fn)(p);
+            });
+        };
+        cb.itemDone = [this, fn](const std::string& item) {
+            call([&] { (*fn)(Progress{"finished", item, 0, 0, "", -1, item + ": finished"}); });
+        };
+        return cb;
+    }
+
     /// Raises what a callback or warning raised during a call made on this thread (no run()).
     void check()
     {
@@ -95,6 +123,8 @@ private:
     }
     std::atomic<bool> stop_{false};
     std::optional<py::error_already_set> error_;
+    std::chrono::steady_clock::time_point last_{};  // the last progress call, and its item and stage (under the GIL)
+    std::string lastWhere_;
 };
 
 /// A shape record's fields as a dict, units in the keys (module.cpp).

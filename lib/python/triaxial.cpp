@@ -132,7 +132,7 @@ void bindTriaxial(py::module_& m)
         .def_readonly("critical_rows", &TriaxialResult::criticalRows, "rows averaged for the critical state (0: not reached)")
         .def_readonly("phi_c_deg", &TriaxialResult::phiCDeg)
         .def_readonly("e_c", &TriaxialResult::eC)
-        .def_readonly("q_over_p_c", &TriaxialResult::qOverPC)
+        .def_readonly("q_over_p_c_with_walls", &TriaxialResult::qOverPC, "(q/p)_c of Eq. 7 over every contact, wall contacts included (the stress the walls see)")
         .def("to_dict", [](const TriaxialResult& r) { return py::module_::import("json").attr("loads")(triaxialSummaryJson(r)); },
              "summary.json as a dict (the same keys and values).")
         .def("__repr__", [](const TriaxialResult& r) {
@@ -143,32 +143,24 @@ void bindTriaxial(py::module_& m)
     m.def(
         "triaxial",
         [](const py::object& config, const std::string& outDir, bool resume,
-           const std::function<void(int, long, double, double)>& progress) {
+           const py::object& progress) {
             const TriaxialConfig c = configOf(config);
             if (!resume && std::filesystem::exists(outDir + "/checkpoint.bin"))
                 throw Error(outDir + ": holds a run already (use resume=True, or another folder)");
             LongCall call;
+            const Callbacks cb = call.callbacks(progress);
             return call.run<TriaxialResult>([&] {
-                TriaxialSetup setup;
-                setup.warn = call.warnings();
-                setup.placing = [&](std::size_t, std::size_t) {
-                    if (call.stopping()) throw Interrupted("interrupted while placing the specimen: nothing written");
-                };
-                TriaxialRun run(c, outDir, resume, setup);
-                const bool done = run.run(
-                    [&](const TriaxialStatus& s) {
-                        if (progress) call.call([&] { progress(s.stage, s.steps, s.axialStrain, s.meanStress); });
-                    },
-                    call.stopFlag());
-                if (!done) throw Interrupted("interrupted at step " + std::to_string(run.status().steps) + ": checkpoint written, resume=True continues");
+                TriaxialRun run(c, outDir, resume, cb);
+                run.run(cb);
                 return run.result();
             });
         },
-        py::arg("config"), py::arg("out_dir"), py::arg("resume") = false, py::arg("progress") = nullptr,
+        py::arg("config"), py::arg("out_dir"), py::arg("resume") = false, py::arg("progress") = py::none(),
         "What `lsgrain triaxial CONFIG --out OUT_DIR` does (docs/triaxial.md): build the specimen,\n"
 
         "compress, shear; the run folder holds timeseries.csv, summary.json, vtk/, contacts/ and a\n"
-        "checkpoint. Returns a TriaxialResult. progress(stage, steps, eps1, p_Pa) every 100 steps.\n"
+        "checkpoint. Returns a TriaxialResult. progress(p: Progress), at most every 0.2 s: p.stage\n"
+        "'placing' (bodies), 'compression' (steps), 'shear' (p.done of p.total in '% axial strain').\n"
         "Releases the GIL; Ctrl-C raises KeyboardInterrupt after writing a checkpoint (resume=True\n"
         "continues bit-identically). config: a TOML path, or a dict of its tables ({'shapes':\n"
         "{'files': [...], ...}, 'contact': {...}}; relative paths from the working directory; errors\n"
@@ -176,17 +168,11 @@ void bindTriaxial(py::module_& m)
     m.def(
         "study_triaxial",
         [](const std::string& config, const std::string& outDir, bool resume,
-           const std::function<void(int, double, const std::string&, double)>& progress) {
+           const py::object& progress) {
             const TriaxialStudyConfig c = readTriaxialStudyConfig(config);
             LongCall call;
-            Callbacks cb;
-            cb.warn = call.warnings();
-            cb.stop = call.stopFlag();
-            const TriaxialStudyResult r = call.run<TriaxialStudyResult>([&] {
-                return runTriaxialStudy(c, outDir, resume, cb, [&](const TriaxialStudyProgress& p) {
-                    if (progress) call.call([&] { progress(p.level, p.levelPct, p.stage, p.axialStrain); });
-                });
-            });
+            const Callbacks cb = call.callbacks(progress);
+            const TriaxialStudyResult r = call.run<TriaxialStudyResult>([&] { return runTriaxialStudy(c, outDir, resume, cb); });
             py::list rows;
             for (const TableRow& row : r.rows) {
                 py::dict d;
@@ -195,28 +181,31 @@ void bindTriaxial(py::module_& m)
             }
             return rows;
         },
-        py::arg("config"), py::arg("out_dir"), py::arg("resume") = false, py::arg("progress") = nullptr,
+        py::arg("config"), py::arg("out_dir"), py::arg("resume") = false, py::arg("progress") = py::none(),
         "What `lsgrain study triaxial CONFIG --out OUT_DIR` does (docs/study_triaxial.md): abrade the\n"
         "shape set once, run a triaxial test and its analysis per level (OUT_DIR/A20.0/ ...), write\n"
         "levels.csv/json. Returns the table as one dict per level (units in the keys).\n"
-        "progress(level_index, level_pct, stage, eps1). Releases the GIL; Ctrl-C raises\n"
+        "progress(p: Progress): p.item the level ('A20.0'), p.stage, p.done of p.total in 'levels',\n"
+        "p.remaining_s the whole study's. Releases the GIL; Ctrl-C raises\n"
         "KeyboardInterrupt after a checkpoint (resume=True continues).");
     m.def("read_timeseries", &readTimeseries, py::arg("run_dir"),
           "A run's timeseries.csv as {column: float64 array}, the units in the column names.");
     m.def(
         "analyze",
-        [](const std::string& runDir, const std::string& out, bool vtk) {
+        [](const std::string& runDir, const std::string& out, bool vtk, const py::object& progress) {
             AnalyzeOptions o;
             o.out = out, o.vtk = vtk;
             LongCall call;
-            const AnalyzeResult r = call.run<AnalyzeResult>([&] { return analyzeRun(runDir, o); });
+            const Callbacks cb = call.callbacks(progress);
+            const AnalyzeResult r = call.run<AnalyzeResult>([&] { return analyzeRun(runDir, o, cb); });
             py::dict d;
             d["snapshots"] = r.snapshots, d["critical"] = r.critical, d["out"] = r.out;
             return d;
         },
-        py::arg("run_dir"), py::arg("out") = "", py::arg("vtk") = true,
+        py::arg("run_dir"), py::arg("out") = "", py::arg("vtk") = true, py::arg("progress") = py::none(),
         "What `lsgrain analyze RUN_DIR` does: the micromechanics of a run's contact snapshots into\n"
-        "out (default RUN_DIR/analysis). Returns {'snapshots', 'critical', 'out'}.");
+        "out (default RUN_DIR/analysis). Returns {'snapshots', 'critical', 'out'}. progress(p: Progress):\n"
+        "p.done of p.total 'snapshots'. Releases the GIL; Ctrl-C raises KeyboardInterrupt, nothing written.");
 }
 
 }  // namespace lsgrain::python

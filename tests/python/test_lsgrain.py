@@ -182,7 +182,7 @@ def test_ctrl_c_stops_abrade_files_and_writes_nothing(tmp_path):
     # first progress report: the batch is under way, far from its end (seconds at N = 50).
     sent = []
 
-    def interrupt(status):
+    def interrupt(p):
         if not sent:
             sent.append(time.time())
             _thread.interrupt_main()
@@ -207,14 +207,19 @@ def test_ctrl_c_stops_abrade_files_and_writes_nothing(tmp_path):
 def test_progress_callback_and_its_exception_stops_the_call():
     g = lsgrain.make_particle(ASSET, resolution=20)
     seen = []
-    lsgrain.abrade_to_levels(g, [5], progress=lambda loss, t, steps: seen.append(loss))
-    assert seen and all(0 <= x <= 0.0501 for x in seen)
+    lsgrain.abrade_to_levels(g, [2.5, 5], progress=seen.append)
+    # One convention (lsgrain.Progress): the stage, how far of the last level, the unit, a line.
+    assert seen and all(p.stage == "abrasion" and p.unit == "% mass loss" and p.total == 5 for p in seen)
+    assert all(0 < p.done <= 5.01 for p in seen) and [p.done for p in seen] == sorted(p.done for p in seen)
+    assert "mass loss" in seen[-1].text and repr(seen[-1]).startswith("<lsgrain.Progress ")
 
-    def boom(loss, t, steps):
+    def boom(p):
         raise ValueError("stop here")
 
     with pytest.raises(ValueError, match="stop here"):
         lsgrain.abrade_to_levels(g, [30], progress=boom)
+    # A stop is not an lsgrain.Error: KeyboardInterrupt's family, so `except lsgrain.Error` lets it pass.
+    assert issubclass(lsgrain.Interrupted, KeyboardInterrupt) and not issubclass(lsgrain.Interrupted, lsgrain.Error)
 
 
 def test_bad_input_raises_lsgrain_error_with_the_cli_message(tmp_path):
@@ -269,9 +274,13 @@ def tiny_triaxial_config(tmp_path, axial_strain=0.1):
 def test_a_triaxial_run_from_python_writes_what_the_cli_writes(tmp_path):
     config = tiny_triaxial_config(tmp_path)
     cli("triaxial", config, "--out", str(tmp_path / "cli"))
-    stages = []
-    r = lsgrain.triaxial(config, str(tmp_path / "py"), progress=lambda stage, steps, eps1, p: stages.append(stage))
-    assert r.stage == 2 and r.particles == 8 and stages and stages[-1] >= 1
+    seen = []
+    r = lsgrain.triaxial(config, str(tmp_path / "py"), progress=seen.append)
+    stages = [p.stage for p in seen]
+    assert r.stage == 2 and r.particles == 8 and "shear" in stages
+    assert stages.index("shear") > max(i for i, s in enumerate(stages) if s != "shear")  # compression, then shear
+    shear = [p for p in seen if p.stage == "shear"]
+    assert all(p.unit == "% axial strain" and p.total == pytest.approx(100 * 0.1) for p in shear)
     compared = 0
     for root, _, files in os.walk(tmp_path / "cli"):
         for f in files:
@@ -285,7 +294,7 @@ def test_a_triaxial_run_from_python_writes_what_the_cli_writes(tmp_path):
     summary = __import__("json").load(open(tmp_path / "py" / "summary.json"))
     assert r.to_dict() == summary
     ts = lsgrain.read_timeseries(str(tmp_path / "py"))
-    assert ts["eps1"][-1] >= 0.1 and len(ts["eps1"]) == len(ts["q_over_p"]) > 3
+    assert ts["eps1"][-1] >= 0.1 and len(ts["eps1"]) == len(ts["q_over_p_with_walls"]) > 3
     # The result's e0 is the void ratio of the row that ended compression (stage 0 -> 1).
     assert r.e0 == pytest.approx(ts["void_ratio"][np.argmax(ts["stage"] >= 1) - 1], rel=1e-5)
     a = lsgrain.analyze(str(tmp_path / "py"), vtk=False)

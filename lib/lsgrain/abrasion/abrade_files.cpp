@@ -62,20 +62,12 @@ AbradeFilesResult abradeFiles(const std::vector<std::string>& in, const std::str
     checkBatch(in, outDir, o);
     StagingFolder stage(outDir);
     std::vector<std::vector<AbrasionRow>> rows(in.size());
-    const double last = o.abrasion.levelsPct.back();
     const std::vector<std::string> errors = forEachInput(in, cb, "abrading", [&](std::size_t i, const std::string& stem) {
         const auto grid = loadParticle(in[i], o, cb.warn);
-        const auto levels = abradeToLevels(*grid, o.abrasion, [&](const FireyFlow& f) {
-            char buf[160];
-            std::snprintf(buf, sizeof buf, "%s: %.2f %% of %.1f %% mass loss, step %lld", stem.c_str(), 100.0 * f.massLoss(), last,
-                          (long long)f.steps());
-            cb.show(buf);
-            return !cb.stopping();
-        });
-        if (cb.stopping()) return;
+        const auto levels = abradeToLevels(*grid, o.abrasion, cb.within(stem));
         rows[i] = writeAbrasionOutputs(stage.path(), stem, levels, o.meshFormat, o.particle.density);
     });
-    if (cb.stopping()) throw Interrupted("interrupted: nothing written");
+    cb.checkStop("during the abrasion: nothing written");
     AbradeFilesResult r;
     for (std::size_t i = 0; i < in.size(); ++i) {
         if (errors[i].empty()) {

@@ -60,7 +60,7 @@ openvdb::FloatGrid::Ptr tagged(openvdb::FloatGrid::Ptr g, const openvdb::FloatGr
 }  // namespace
 
 std::vector<AbrasionLevel> abradeToLevels(const openvdb::FloatGrid& initial, const AbrasionOptions& options,
-                                          const std::function<bool(const FireyFlow&)>& progress)
+                                          const Callbacks& cb)
 {
     validateLevels(options.levelsPct);
     if (!(options.tolerancePct > 0.0 && options.tolerancePct <= 0.05))
@@ -69,22 +69,29 @@ std::vector<AbrasionLevel> abradeToLevels(const openvdb::FloatGrid& initial, con
     FireyFlow flow(initial, options.flow);
     std::vector<AbrasionLevel> out;
     out.push_back({0.0, 0.0, 0.0, 0, tagged(initial.deepCopy(), initial, 0.0, 0.0, 0.0, 0, options.flow.b)});
-    std::function<bool()> keepGoing;
-    if (progress) keepGoing = [&] { return progress(flow); };
+    Callbacks perStep = cb;  // the flow's own report, against the last level
+    const double last = options.levelsPct.back();
+    if (cb.progress)
+        perStep.progress = [&](const Progress& p) {
+            char buf[96];
+            std::snprintf(buf, sizeof buf, "abrasion %.2f %% of %.4g %% mass loss, step %lld", p.done, last, (long long)flow.steps());
+            cb.report({p.stage, p.item, p.done, last, p.unit, -1, buf});
+        };
     for (double pct : options.levelsPct) {
         // Land, redistance (the stored field is a distance field), re-measure with the Appendix
         // integral; redistancing moves the volume by ~1e-4, so land again if that left us short.
         double loss = 0.0;
         openvdb::FloatGrid::Ptr g;
         for (int round = 0; round < 4; ++round) {
-            flow.advanceTo(pct / 100.0, options.tolerancePct / 100.0, keepGoing);
+            flow.advanceTo(pct / 100.0, options.tolerancePct / 100.0, perStep);
             flow.redistance();
             g = flow.snapshot();
             loss = 100.0 * (1.0 - massProperties(*g, 1.0, options.flow.epsilonVoxels).volume / V0);
             if (loss >= pct - options.tolerancePct) break;
         }
         out.push_back({pct, loss, flow.time(), flow.steps(),
-                       tagged(g, initial, pct, loss, flow.time(), flow.steps(), options.flow.b)});
+                       tagged(g, initial, pct, loss, flow.time(), flow.steps(), options.flow.b), flow.voxelUpdates(),
+                       flow.redistancings()});
     }
     return out;
 }

@@ -26,6 +26,8 @@ struct AbrasionLevel {
     double time = 0;            ///< flow time, s
     std::int64_t steps = 0;
     openvdb::FloatGrid::Ptr grid;
+    std::uint64_t voxelUpdates = 0;  ///< active-voxel updates of the flow so far
+    std::int64_t redistancings = 0;  ///< redistancings of the flow so far
 };
 
 /// Throws lsgrain::Error unless every level lies in (0, 100), they increase strictly, and their
@@ -35,9 +37,9 @@ void validateLevels(const std::vector<double>& levelsPct);
 /// "A02.5" for 2.5 %.
 std::string levelName(double pct);
 
-/// Returns level 0 (the input) followed by one entry per level. `progress` is called every step
-/// with the flow; returning false stops with lsgrain::Error("interrupted").
+/// Returns level 0 (the input) followed by one entry per level. Progress every step ("abrasion",
+/// done of the last level in "% mass loss"); a stop throws Interrupted (progress.h).
 std::vector<AbrasionLevel> abradeToLevels(const openvdb::FloatGrid& initial, const AbrasionOptions& options,
-                                          const std::function<bool(const FireyFlow&)>& progress = {});
+                                          const Callbacks& callbacks = {});
 
 }  // namespace lsgrain

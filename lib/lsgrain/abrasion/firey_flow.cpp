@@ -7,6 +7,7 @@
 #include "lsgrain/levelset/heaviside.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <openvdb/tools/LevelSetTracker.h>
 #include <openvdb/tree/LeafManager.h>
 #include <tbb/parallel_for.h>
@@ -201,13 +202,13 @@ double FireyFlow::step(double maxDt)
     return dt;
 }
 
-void FireyFlow::advanceTo(double fraction, double tolerance, const std::function<bool()>& keepGoing)
+void FireyFlow::advanceTo(double fraction, double tolerance, const Callbacks& cb)
 {
     Impl& m = *m_;
     if (!(fraction > 0.0 && fraction < 1.0)) throw Error("mass-loss target must lie in (0, 1)");
     double rate = 0.0;  // d(loss)/dt of the last step, to see the target coming
     while (massLoss() < fraction - tolerance) {
-        if (keepGoing && !keepGoing()) throw Error("interrupted");
+        cb.checkStop("during the abrasion at " + num(100.0 * massLoss()) + " % mass loss");
         double dt = m.stableDt();
         const double before = massLoss();
         if (rate <= 0.0 || before + 2.0 * rate * dt >= fraction - tolerance) {
@@ -221,6 +222,13 @@ void FireyFlow::advanceTo(double fraction, double tolerance, const std::function
         }
         m.commit(dt);
         rate = (massLoss() - before) / dt;
+        if (cb.progress) {
+            Progress p{"abrasion", "", 100.0 * massLoss(), 100.0 * fraction, "% mass loss", -1, ""};
+            char buf[96];
+            std::snprintf(buf, sizeof buf, "abrasion %.2f %% of %.4g %% mass loss, step %lld", p.done, p.total, (long long)steps());
+            p.text = buf;
+            cb.report(p);
+        }
         if (m.volumeNow() < std::pow(8.0 * m.dx, 3.0))
             throw Error("particle shrank below 8 voxels across before reaching the mass-loss level");
     }

@@ -11,6 +11,8 @@
 // the update pass. Units: b in m^3/s (arbitrary: only shape against mass loss matters), time in
 // s, lengths in m. Deterministic: results do not depend on the thread count.
 #pragma once
+#include "lsgrain/progress.h"
+
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -45,9 +47,10 @@ public:
     /// One explicit step of at most maxDt seconds; returns the dt taken.
     double step(double maxDt = std::numeric_limits<double>::infinity());
     /// Advance until the mass loss reaches `fraction` (0..1) within `tolerance` (absolute), by
-    /// shortening the last step. `keepGoing` is polled every step (return false to stop: throws
-    /// lsgrain::Error "interrupted").
-    void advanceTo(double fraction, double tolerance = 1e-4, const std::function<bool()>& keepGoing = {});
+    /// shortening the last step. Every step reports progress ("abrasion", done of total in
+    /// "% mass loss") and polls callbacks.stop: a stop throws Interrupted, the flow stays at its
+    /// last whole step.
+    void advanceTo(double fraction, double tolerance = 1e-4, const Callbacks& callbacks = {});
     /// Redistance and rebuild the band now.
     void redistance();
 

@@ -74,7 +74,7 @@ void VtkSnapshots::write(const Simulation& sim)
             }
         }
         VtpFile f;
-        f.singlePrecision(true);  // the largest file: meshes of every body
+        f.compact(true);  // the largest file, meshes of every body: Float32, Int32 cells, zlib (~5x smaller)
         f.points(std::move(xyz));
         f.polys(std::move(conn), std::move(offs));
         f.pointData("velocity_m_per_s", std::move(vel), 3);

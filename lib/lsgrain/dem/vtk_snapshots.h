@@ -1,10 +1,10 @@
 // VtkSnapshots: LS-DEM states for ParaView (issue 5, item 8). Each write() adds, in `dir`:
 //  bodies_NNNNNN.vtp   every body's surface mesh placed in world space (cell data: body, shape;
-//                      point data: velocity, m/s),
+//                      point data: velocity, m/s), compact (Float32, zlib: io/vtp_file.h),
 //  contacts_NNNNNN.vtp one polyline per contact, centroid a -> contact point -> centroid b (or the
 //                      point on a wall), cell data |f_n|, |f_t| (N), overlap (m), sliding (0/1),
-//  walls_NNNNNN.vtp    each wall as a square (side sqrt(area), or the box of the bodies), cell
-//                      data normal stress (Pa),
+//  walls_NNNNNN.vtp    each wall as a rectangle: the face of the box the six walls close, else a
+//                      square of side sqrt(area); cell data normal stress (Pa),
 // and rewrites bodies.pvd, contacts.pvd and walls.pvd (times in s). Every file is atomic.
 #pragma once
 #include "lsgrain/dem/simulation.h"

@@ -1,5 +1,7 @@
-// VtpFile: a VTK XML PolyData file (.vtp, ParaView) with raw appended binary arrays, and the .pvd
-// collection that lists a time series of them. Written atomically (io/atomic_file.h).
+// VtpFile: a VTK XML PolyData file (.vtp, ParaView) with raw appended binary arrays, optionally
+// compact (Float32 reals, Int32 cells, each array zlib-compressed as VTK's vtkZLibDataCompressor
+// in 64 kB blocks), and the .pvd collection that lists a time series of them. Written atomically
+// (io/atomic_file.h).
 #pragma once
 #include <cstdint>
 #include <string>
@@ -21,6 +23,8 @@ public:
     void cellData(const std::string& name, std::vector<std::int32_t> values);
     /// Store points and real arrays as Float32 (half the size; ~7 digits, enough to look at).
     void singlePrecision(bool on) { single_ = on; }
+    /// Float32 reals, Int32 connectivity and offsets (below 2^31 entries), zlib-compressed arrays.
+    void compact(bool on) { single_ = compact_ = on; }
     /// Throws lsgrain::Error when the file cannot be written.
     void write(const std::string& path) const;
 
@@ -32,7 +36,7 @@ private:
     };
     std::vector<double> points_;
     std::vector<std::int64_t> conn_, offs_;
-    bool lines_ = false, single_ = false;
+    bool lines_ = false, single_ = false, compact_ = false;
     std::vector<Array> arrays_;
 };
 

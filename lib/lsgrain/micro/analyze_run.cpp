@@ -50,7 +50,7 @@ std::string normalRows(const ContactSnapshot& s)
 
 }  // namespace
 
-AnalyzeResult analyzeRun(const std::string& runDir, const AnalyzeOptions& o, const std::function<void(int, int)>& progress)
+AnalyzeResult analyzeRun(const std::string& runDir, const AnalyzeOptions& o, const Callbacks& cb)
 {
     if (!(o.critStrain >= 0 && o.critStrain < 1)) throw Error("analyze: the critical-state strain must lie in [0, 1)");
     const fs::path dir = fs::path(runDir) / "contacts";
@@ -74,6 +74,7 @@ AnalyzeResult analyzeRun(const std::string& runDir, const AnalyzeOptions& o, con
     std::vector<std::string> order;
     std::vector<std::pair<double, std::string>> pvd;
     for (std::size_t k = 0; k < files.size(); ++k) {
+        cb.checkStop("during the analysis of " + runDir + ": nothing written");
         const ContactSnapshot s = readContactSnapshot(files[k].string());
         const MicroMeasures m = microMeasures(s);
         csv += microCsvRow(s, m);
@@ -91,7 +92,7 @@ AnalyzeResult analyzeRun(const std::string& runDir, const AnalyzeOptions& o, con
             pvd.emplace_back(s.time, name);
         }
         ++r.snapshots;
-        if (progress) progress(int(k + 1), int(files.size()));
+        cb.report({"analysis", "", double(k + 1), double(files.size()), "snapshots", -1, ""});
     }
     nlohmann::json j;
     j["run"] = runDir;

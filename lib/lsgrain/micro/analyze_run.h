@@ -9,6 +9,8 @@
 //   force_chains_STEP.vtp  (+ force_chains.pvd) segments centroid -> contact point (Fig. 16)
 #pragma once
 #include "lsgrain/critical_state.h"
+#include "lsgrain/progress.h"
+
 #include <functional>
 #include <string>
 
@@ -26,8 +28,8 @@ struct AnalyzeResult {
 };
 
 /// Throws lsgrain::Error naming the folder or file: no snapshots, a snapshot of another
-/// version, truncated or inconsistent. Nothing is written then.
-AnalyzeResult analyzeRun(const std::string& runDir, const AnalyzeOptions& o = {},
-                         const std::function<void(int done, int total)>& progress = {});
+/// version, truncated or inconsistent. Nothing is written then. Progress per snapshot
+/// ("analysis", done of total "snapshots"); a stop throws Interrupted, nothing written.
+AnalyzeResult analyzeRun(const std::string& runDir, const AnalyzeOptions& o = {}, const Callbacks& callbacks = {});
 
 }  // namespace lsgrain

@@ -15,7 +15,7 @@ std::vector<std::pair<std::string, double>> microColumns(const ContactSnapshot& 
     const Anisotropy& a = m.anisotropy;
     std::vector<std::pair<std::string, double>> c = {
         {"time_s", s.time}, {"step", double(s.step)}, {"stage", s.stage}, {"eps1", s.eps1}, {"contacts", m.friction.contacts},
-        {"p_Pa", sn.p}, {"q_Pa", sn.q}, {"q_over_p", sn.p != 0 ? sn.q / sn.p : 0}, {"eq10_sum", sn.eq10()}, {"eq10_binned", sn.eq10Binned()}};
+        {"p_bodies_Pa", sn.p}, {"q_bodies_Pa", sn.q}, {"q_over_p_bodies", sn.p != 0 ? sn.q / sn.p : 0}, {"eq10_sum", sn.eq10()}, {"eq10_binned", sn.eq10Binned()}};
     for (const SubnetworkGroup& g : sn.groups) {
         char name[32];
         if (g.toDeg < 180) std::snprintf(name, sizeof name, "%g_%g", g.fromDeg, g.toDeg);

@@ -13,7 +13,7 @@ MeasureFilesResult measureFiles(const std::vector<std::string>& in, const Measur
     const std::vector<std::string> errors = forEachInput(in, cb, "measuring", [&](std::size_t i, const std::string&) {
         rows[i] = measureMeshFile(in[i], o.load, o.particle, cb.warn);
     });
-    if (cb.stopping()) throw Interrupted("interrupted: no output written");
+    cb.checkStop("during the measurement: nothing written");
     MeasureFilesResult r;
     for (std::size_t i = 0; i < in.size(); ++i) {
         if (errors[i].empty()) {

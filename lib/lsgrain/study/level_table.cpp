@@ -121,8 +121,8 @@ TableRow levelRow(double level, const ShapeSetStats& sh, double scale, const std
                  {"D50_m", d50}, {"D_max_m", dMax}};
     for (int k = 0; k < 3; ++k) row.push_back({std::string("box_") + "xyz"[k] + "_end_compression_over_D_max", dMax > 0 ? boxEnd[k] / dMax : 0});
     row.insert(row.end(), {{"e0", get(s, sp, "e0")}, {"e_c", get(sc, sp, "e_c")}, {"phi_p_deg", get(s, sp, "phi_peak_deg")},
-                           {"phi_c_deg", get(sc, sp, "phi_c_deg")}, {"q_over_p_c_walls", get(sc, sp, "q_over_p_c")},
-                           {"q_over_p_c_bodies", get(ac, ap, "q_over_p")}, {"eq11_sum_c", get(ac, ap, "anisotropy_sum")},
+                           {"phi_c_deg", get(sc, sp, "phi_c_deg")}, {"q_over_p_c_with_walls", get(sc, sp, "q_over_p_c_with_walls")},
+                           {"q_over_p_c_bodies", get(ac, ap, "q_over_p_bodies")}, {"eq11_sum_c", get(ac, ap, "anisotropy_sum")},
                            {"I_m_c", get(ac, ap, "I_m")}, {"coordination_c", coordC},
                            {"mean_overlap_over_D50_end_compression", overlapEnd}, {"mean_overlap_over_D50_c", overlapC},
                            {"rigid", overlapEnd < 1e-3 && overlapC < 1e-3 ? 1.0 : 0.0},

@@ -15,13 +15,12 @@ std::vector<double> raBinEdges()
     return e;
 }
 
-ParticleStudy studyParticle(const openvdb::FloatGrid& fresh, const StudyOptions& options,
-                            const std::function<bool(const FireyFlow&)>& progress)
+ParticleStudy studyParticle(const openvdb::FloatGrid& fresh, const StudyOptions& options, const Callbacks& cb)
 {
     validate(options.apss);
     ParticleStudy out;
     out.name = fresh.getName();
-    const auto levels = abradeToLevels(fresh, options.abrasion, progress);
+    const auto levels = abradeToLevels(fresh, options.abrasion, cb);
     const std::vector<double> edges = raBinEdges();
     for (const AbrasionLevel& lv : levels) {
         StudyLevel s;

@@ -39,8 +39,7 @@ struct ParticleStudy {
     std::vector<StudyLevel> levels;  ///< 0 % first, then the abrasion levels
 };
 
-/// `progress` as in abradeToLevels (polled every step; false stops with "interrupted").
-ParticleStudy studyParticle(const openvdb::FloatGrid& fresh, const StudyOptions& options,
-                            const std::function<bool(const FireyFlow&)>& progress = {});
+/// Progress and stop as abradeToLevels (progress.h); a stop throws Interrupted.
+ParticleStudy studyParticle(const openvdb::FloatGrid& fresh, const StudyOptions& options, const Callbacks& callbacks = {});
 
 }  // namespace lsgrain

@@ -61,15 +61,10 @@ StudyFilesResult studyFiles(const std::vector<std::string>& inputs, const std::s
     std::vector<ParticleStudy> studies(in.size());
     const std::vector<std::string> errors = forEachInput(in, cb, "studying", [&](std::size_t i, const std::string& stem) {
         const auto grid = makeParticle(loadMesh(in[i], o.load, cb.warn), o.particle);
-        studies[i] = studyParticle(*grid, study, [&](const FireyFlow& f) {
-            char buf[160];
-            std::snprintf(buf, sizeof buf, "%s: %.2f %% mass loss, step %lld", stem.c_str(), 100.0 * f.massLoss(), (long long)f.steps());
-            cb.show(buf);
-            return !cb.stopping();
-        });
+        studies[i] = studyParticle(*grid, study, cb.within(stem));
         studies[i].name = stem;
     });
-    if (cb.stopping()) throw Interrupted("interrupted: nothing written");
+    cb.checkStop("during the study: nothing written");
     for (const auto& e : errors)
         if (!e.empty()) throw Error(e);
     const nlohmann::json settings = {{"inputs", in},

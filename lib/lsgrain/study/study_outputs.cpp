@@ -6,6 +6,7 @@
 #include "lsgrain/io/shape_json.h"
 #include "lsgrain/io/staging_folder.h"
 #include "lsgrain/io/text_file.h"
+#include "lsgrain/io/vtp_surface.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -58,8 +59,9 @@ void writeStudyOutputs(const std::string& dir, const std::vector<ParticleStudy>&
             rows.push_back(j);
             std::vector<double> ra(s.curvature.size());
             for (std::size_t v = 0; v < ra.size(); ++v) ra[v] = 1.0 / s.curvature[v];
-            writePlyWithScalars((stage / "meshes" / (p.name + "_" + levelName(s.targetPct) + ".ply")).string(), s.surface,
-                                {{"curvature", s.curvature}, {"r_a", ra}});
+            const fs::path mesh = stage / "meshes" / (p.name + "_" + levelName(s.targetPct));
+            writePlyWithScalars(mesh.string() + ".ply", s.surface, {{"curvature", s.curvature}, {"r_a", ra}}, "curvature");  // MeshLab
+            writeVtpSurface(mesh.string() + ".vtp", s.surface, {{"curvature_1_per_m", s.curvature}, {"r_a_m", ra}});         // ParaView
         }
     // Size distribution of the fresh particles: cumulative % passing by volume at each D_eq.
     std::vector<std::pair<double, double>> dv;

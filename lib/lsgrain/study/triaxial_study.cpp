@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -65,8 +66,7 @@ nlohmann::json settingsJson(const TriaxialStudyConfig& c, const std::string& abr
 
 }  // namespace
 
-TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& c, const std::string& dir, bool resume, const Callbacks& cb,
-                                     const std::function<void(const TriaxialStudyProgress&)>& progress)
+TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& c, const std::string& dir, bool resume, const Callbacks& cb)
 {
     validateStudyLevels(c.levelsPct);
     std::error_code ec;
@@ -98,13 +98,18 @@ TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& c, const std::st
 
     const bool madeDir = !fs::exists(dir, ec);
     const auto t0 = std::chrono::steady_clock::now();
+    const int levels = int(c.levelsPct.size());
     auto report = [&](int i, const std::string& stage, double eps1, double levelFraction) {
-        if (!progress) return;
-        TriaxialStudyProgress p{i, int(c.levelsPct.size()), c.levelsPct[std::size_t(i)], stage, eps1, -1};
+        if (!cb.progress) return;
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const double done = double(i) + levelFraction;
-        if (done > 0.02) p.remainingSeconds = elapsed / done * (double(c.levelsPct.size()) - done);
-        progress(p);
+        Progress p{stage, levelName(c.levelsPct[std::size_t(i)]), double(i) + levelFraction, double(levels), "levels", -1, ""};
+        if (p.done > 0.02) p.remainingSeconds = elapsed / p.done * (p.total - p.done);
+        char buf[200], left[48] = "";
+        if (p.remainingSeconds >= 0) std::snprintf(left, sizeof left, ", study %.0f min left", p.remainingSeconds / 60);
+        std::snprintf(buf, sizeof buf, "level %d/%d A_l %.1f %%: %s, eps1 %.3f%s", i + 1, levels, c.levelsPct[std::size_t(i)], stage.c_str(),
+                      eps1, left);
+        p.text = buf;
+        cb.report(p);
     };
     try {
         if (!inputs.empty()) {  // abrade the fresh set once
@@ -114,7 +119,6 @@ TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& c, const std::st
             ao.particle.resolution = c.triaxial.resolution;
             ao.particle.density = c.triaxial.density;
             ao.load.units = parseLengthUnit(c.triaxial.units);
-            report(0, "abrasion", 0, 0);
             abradeFiles(inputs, abrasionDir, ao, cb);
         }
         if (!started) writeTextFile(settingsPath, settings.dump(1) + "\n");
@@ -135,19 +139,22 @@ TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& c, const std::st
             tc.grid = levelName(level);
             const bool hasCheckpoint = fs::exists(runDir + "/checkpoint.bin", ec);
             if (!hasCheckpoint) fs::remove_all(runDir, ec);  // a level stopped before its first checkpoint starts again
-            TriaxialSetup setup;
-            setup.warn = [&](const std::string& w) { warn(cb.warn, levelName(level) + ": " + w); };
-            TriaxialRun run(tc, runDir, hasCheckpoint, setup);
-            const bool done = run.run(
-                [&](const TriaxialStatus& s) {
-                    const double f = s.stage == 0 ? 0.1 * std::min(1.0, double(s.steps) / double(tc.maxCompressionSteps))
-                                                  : 0.1 + 0.9 * std::min(1.0, s.axialStrain / tc.axialStrain);
-                    report(int(i), s.stage == 0 ? "compression" : "shear", s.axialStrain, f);
-                },
-                cb.stop);
-            if (!done) throw Interrupted("interrupted in level " + levelName(level) + ": checkpoint written, continue with --resume");
+            Callbacks levelCb = cb.within(levelName(level));
+            TriaxialRun run(tc, runDir, hasCheckpoint, levelCb);
+            levelCb.progress = [&](const Progress&) {
+                const TriaxialStatus& s = run.status();
+                const double f = s.stage == 0 ? 0.1 * std::min(1.0, double(s.steps) / double(tc.maxCompressionSteps))
+                                              : 0.1 + 0.9 * std::min(1.0, s.axialStrain / tc.axialStrain);
+                report(int(i), s.stage == 0 ? "compression" : "shear", s.axialStrain, f);
+            };
+            try {
+                run.run(levelCb);
+            } catch (const Interrupted&) {
+                throw Interrupted("interrupted in level " + levelName(level) + " at step " + std::to_string(run.status().steps) +
+                                  ": checkpoint written, resume continues the study");
+            }
             report(int(i), "analysis", tc.axialStrain, 1.0);
-            analyzeRun(runDir);
+            analyzeRun(runDir, {}, cb.within(levelName(level)));
         }
         cb.done(levelName(level));
     }

@@ -6,8 +6,10 @@
 // the settings. Levels run one after another, each on every thread (docs/study_triaxial.md).
 // Resume: finished levels are kept, a level with a checkpoint resumes bit-identically, the
 // abrasion is not redone. Every check of the config, the shape folder or the reused abrasion
-// folder runs before anything is written. A stop (callbacks.stop) writes the running level's
-// checkpoint and throws Interrupted.
+// folder runs before anything is written. Progress (progress.h): stage "abrasion" per shape file,
+// then per level (item "A20.0") "compression", "shear", "analysis", done of total in "levels"
+// (a level's fraction included) with the whole study's time left. A stop writes the running
+// level's checkpoint and throws Interrupted.
 #pragma once
 #include "lsgrain/progress.h"
 #include "lsgrain/study/level_table.h"
@@ -18,21 +20,12 @@
 
 namespace lsgrain {
 
-struct TriaxialStudyProgress {
-    int level = 0, levels = 0;       ///< index of the running level, and how many
-    double levelPct = 0;             ///< A_l of the running level, %
-    std::string stage;               ///< "abrasion", "compression", "shear", "analysis"
-    double axialStrain = 0;          ///< eps1 of the running level
-    double remainingSeconds = -1;    ///< the whole study, wall clock; -1 unknown
-};
-
 struct TriaxialStudyResult {
     std::vector<TableRow> rows;      ///< levels.csv
     std::string dir;
 };
 
 TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& config, const std::string& dir, bool resume,
-                                     const Callbacks& callbacks = {},
-                                     const std::function<void(const TriaxialStudyProgress&)>& progress = {});
+                                     const Callbacks& callbacks = {});
 
 }  // namespace lsgrain

@@ -50,7 +50,7 @@ struct TriaxialConfig {
     double densityScaling = 1;       ///< multiplies every mass (quasi-static speed-up; checked by the inertial number)
     // [output]
     long outputEvery = 1000;         ///< steps between CSV rows
-    long vtkEvery = 0;               ///< steps between VTK snapshots (0 = start and end of each stage)
+    long vtkEvery = 0;               ///< steps between VTK snapshots (0 = start and end of each stage; also with every contact snapshot)
     long checkpointEvery = 20000;    ///< steps between checkpoints
     long contactsEvery = 0;          ///< steps between contact snapshots (0 = with each VTK snapshot)
 };

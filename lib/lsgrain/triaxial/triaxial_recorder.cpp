@@ -16,7 +16,7 @@
 namespace lsgrain {
 
 const char* const kTimeseriesHeader =
-    "time_s,step,stage,eps1,eps_v,void_ratio,p_Pa,q_Pa,q_over_p,phi_mob_deg,coordination,sxx_wall_Pa,syy_wall_Pa,szz_wall_Pa,"
+    "time_s,step,stage,eps1,eps_v,void_ratio,p_with_walls_Pa,q_with_walls_Pa,q_over_p_with_walls,phi_mob_deg,coordination,sxx_wall_Pa,syy_wall_Pa,szz_wall_Pa,"
     "kinetic_J,inertial_number,p_bodies_Pa,q_bodies_Pa,void_ratio_core,inertial_number_current,box_x_m,box_y_m,box_z_m,"
     "mean_overlap_m\n";
 
@@ -47,8 +47,8 @@ void TriaxialRun::Impl::writeRow()
     if (st.stage == 1) {
         st.phiPeak = std::max(st.phiPeak, phi);
         st.maxInertial = std::max(st.maxInertial, I);
-        if (Icur > 1e-3 && st.maxInertialCurrent <= 1e-3 && warn)  // the first row above 1e-3
-            warn("inertial number " + num(Icur) + " with the strain rate relative to the current height, at eps1 " + num(eps1) +
+        if (Icur > 1e-3 && st.maxInertialCurrent <= 1e-3)  // the first row above 1e-3
+            lsgrain::warn(cb.warn, "inertial number " + num(Icur) + " with the strain rate relative to the current height, at eps1 " + num(eps1) +
                  ": above 1e-3 (a lower strain_rate keeps the end quasi-static too)");
         st.maxInertialCurrent = std::max(st.maxInertialCurrent, Icur);
         if (eps1 >= kCriticalStateStrain) {
@@ -76,9 +76,9 @@ void TriaxialRun::Impl::append(const std::string& name, const std::string& text)
 }
 
 /// VTK files and the contact records (contacts/contacts_STEP.bin and .csv, micro/contact_snapshot.h).
-void TriaxialRun::Impl::snapshot(bool withVtk)
+void TriaxialRun::Impl::snapshot()
 {
-    if (withVtk) vtk->write(*sim);
+    vtk->write(*sim);
     const ContactSnapshot snap = contactSnapshot(*sim, box(), st.stage, axialStrain());
     char name[64];
     std::snprintf(name, sizeof name, "/contacts/contacts_%010ld", sim->steps());

@@ -31,7 +31,7 @@ std::string triaxialSummaryJson(const TriaxialResult& r)
         j["max_inertial_number_current_height"] = r.maxInertialNumberCurrentHeight;
     }
     if (r.critical()) {
-        j["critical_state"] = {{"phi_c_deg", r.phiCDeg}, {"e_c", r.eC}, {"q_over_p_c", r.qOverPC}, {"rows", r.criticalRows},
+        j["critical_state"] = {{"phi_c_deg", r.phiCDeg}, {"e_c", r.eC}, {"q_over_p_c_with_walls", r.qOverPC}, {"rows", r.criticalRows},
                                {"definition", "mean over eps1 >= " + num(kCriticalStateStrain)}};
         if (!std::isnan(r.eCCore)) j["critical_state"]["e_c_core"] = r.eCCore;
     }

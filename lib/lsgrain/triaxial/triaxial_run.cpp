@@ -12,6 +12,7 @@
 #include "lsgrain/triaxial/triaxial_specimen.h"
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 
@@ -21,6 +22,20 @@ namespace {
 std::string fsMessage(const std::filesystem::filesystem_error& e, const std::string& dir)
 {
     return (e.path1().empty() ? dir : e.path1().string()) + ": " + e.code().message();
+}
+
+// The run's progress: steps in compression, eps1 against the final strain in shear.
+Progress progressOf(const TriaxialStatus& s, const TriaxialConfig& c)
+{
+    const char* stages[] = {"compression", "shear", "done"};
+    Progress p{stages[s.stage], "", s.stage == 0 ? double(s.steps) : 100.0 * s.axialStrain, s.stage == 0 ? 0.0 : 100.0 * c.axialStrain,
+               s.stage == 0 ? "steps" : "% axial strain", s.remainingSeconds, ""};
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "%s, step %ld, eps1 %.4f, p %.4g Pa, %.0f steps/s", s.stage == 0 ? "isotropic compression" : "triaxial shear",
+                  s.steps, s.axialStrain, s.meanStress, s.stepsPerSecond);
+    p.text = buf;
+    if (s.remainingSeconds >= 0) p.text += ", " + std::to_string(long(s.remainingSeconds)) + " s left";
+    return p;
 }
 
 }  // namespace
@@ -34,7 +49,10 @@ void TriaxialRun::Impl::placeSpecimen(const std::vector<int>& which, double L)
     checkMemory(est, c);
     if (setup.estimate) setup.estimate(est);
     stage = "placing " + std::to_string(which.size()) + " bodies";
-    placeTriaxialSpecimen(*sim, c, shapes, which, L, setup.placing);
+    placeTriaxialSpecimen(*sim, c, shapes, which, L, [this](std::size_t placed, std::size_t total) {
+        cb.checkStop("while placing the specimen: nothing written");
+        cb.report({"placing", "", double(placed), double(total), "bodies", -1, ""});
+    });
     setAreas();
     stage = "computing the first forces of " + std::to_string(which.size()) + " bodies";
     try {
@@ -130,18 +148,15 @@ void TriaxialRun::Impl::startShear()
     snapshot();
     writeSummary();
     const double I = inertialNumber(c.confining);
-    if (warn && I > 1e-3)
-        warn("inertial number " + num(I) + " at the strain rate " + num(c.strainRate) + " 1/s is above 1e-3: not quasi-static");
+    if (I > 1e-3)
+        lsgrain::warn(cb.warn, "inertial number " + num(I) + " at the strain rate " + num(c.strainRate) + " 1/s is above 1e-3: not quasi-static");
 }
 
-TriaxialRun::TriaxialRun(const TriaxialConfig& config, std::string dir, bool resume, const WarningSink& warn)
-    : TriaxialRun(config, std::move(dir), resume, TriaxialSetup{warn, {}, {}, 0})
+TriaxialRun::TriaxialRun(const TriaxialConfig& config, std::string dir, bool resume, const Callbacks& callbacks,
+                         const TriaxialSetup& setup)
+    : m_(new Impl)
 {
-}
-
-TriaxialRun::TriaxialRun(const TriaxialConfig& config, std::string dir, bool resume, const TriaxialSetup& setup) : m_(new Impl)
-{
-    m_->c = config, m_->dir = std::move(dir), m_->warn = setup.warn, m_->setup = setup;
+    m_->c = config, m_->dir = std::move(dir), m_->cb = callbacks, m_->setup = setup;
     try {
         m_->build(resume);
     } catch (const std::filesystem::filesystem_error& e) {  // an Error naming the path, not "internal error" (issue 19)
@@ -158,10 +173,11 @@ const Simulation& TriaxialRun::simulation() const { return *m_->sim; }
 const TriaxialStatus& TriaxialRun::status() const { return m_->status; }
 TriaxialResult TriaxialRun::result() const { return m_->result(); }
 
-bool TriaxialRun::run(const std::function<void(const TriaxialStatus&)>& progress, const std::function<bool()>& stop)
+void TriaxialRun::run(const Callbacks& callbacks)
 {
+    m_->cb = callbacks;
     try {
-        return runSteps(progress, stop);
+        runSteps();
     } catch (const std::filesystem::filesystem_error& e) {
         throw Error(fsMessage(e, m_->dir));
     } catch (const std::bad_alloc&) {
@@ -169,15 +185,16 @@ bool TriaxialRun::run(const std::function<void(const TriaxialStatus&)>& progress
     }
 }
 
-bool TriaxialRun::runSteps(const std::function<void(const TriaxialStatus&)>& progress, const std::function<bool()>& stop)
+void TriaxialRun::runSteps()
 {
     Impl& m = *m_;
     const auto t0 = std::chrono::steady_clock::now();
     const long s0 = m.sim->steps();
     while (m.st.stage < 2) {
-        if (stop && stop()) {
+        if (m.cb.stopping()) {
             m.checkpoint();
-            return false;
+            throw Interrupted("interrupted at step " + std::to_string(m.sim->steps()) + ": checkpoint written in " + m.dir +
+                              ", resume continues it");
         }
         Simulation& sim = *m.sim;
         const double dt = sim.dt();  // set when the forces were first computed
@@ -192,8 +209,9 @@ bool TriaxialRun::runSteps(const std::function<void(const TriaxialStatus&)>& pro
         m.setAreas();
         const long n = sim.steps();
         if (n % m.c.outputEvery == 0) m.writeRow();
-        const bool vtkNow = m.c.vtkEvery > 0 && n % m.c.vtkEvery == 0;
-        if (vtkNow || (m.c.contactsEvery > 0 && n % m.c.contactsEvery == 0)) m.snapshot(vtkNow);
+        // Bodies with every contact snapshot, so the force chains analyze draws from them always have
+        // their bodies at the same time in ParaView (issue 18).
+        if ((m.c.vtkEvery > 0 && n % m.c.vtkEvery == 0) || (m.c.contactsEvery > 0 && n % m.c.contactsEvery == 0)) m.snapshot();
         if (m.st.stage == 0 && n % 100 == 0 && m.compressed()) {
             m.writeRow();
             m.startShear();
@@ -206,7 +224,7 @@ bool TriaxialRun::runSteps(const std::function<void(const TriaxialStatus&)>& pro
         }
         if (n % m.c.checkpointEvery == 0 || m.st.stage == 2) m.checkpoint();
         m.status.stage = m.st.stage, m.status.steps = n;
-        if (progress && n % 100 == 0) {
+        if (m.cb.progress && n % 100 == 0) {
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             m.status.stage = m.st.stage, m.status.steps = n, m.status.stepsPerSecond = wall > 0 ? double(n - s0) / wall : 0;
             const double eps1 = m.st.stage == 1 ? (m.st.H0 - m.box().z()) / m.st.H0 : 0;
@@ -214,12 +232,11 @@ bool TriaxialRun::runSteps(const std::function<void(const TriaxialStatus&)>& pro
             m.status.remainingSeconds = m.st.stage == 1 && m.status.stepsPerSecond > 0
                                             ? (m.c.axialStrain - eps1) / (m.c.strainRate * dt) / m.status.stepsPerSecond
                                             : -1;
-            progress(m.status);
+            m.cb.report(progressOf(m.status, m.c));
         }
     }
     m.status.stage = 2;
     m.writeSummary();
-    return true;
 }
 
 }  // namespace lsgrain

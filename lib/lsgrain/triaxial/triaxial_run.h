@@ -12,6 +12,7 @@
 #pragma once
 #include "lsgrain/dem/simulation.h"
 #include "lsgrain/error.h"
+#include "lsgrain/progress.h"
 #include "lsgrain/triaxial/run_estimate.h"
 #include "lsgrain/triaxial/triaxial_config.h"
 #include "lsgrain/triaxial/triaxial_result.h"
@@ -31,12 +32,10 @@ struct TriaxialStatus {
     double remainingSeconds = -1;  ///< wall-clock estimate, -1 when unknown
 };
 
-/// What the set-up reports (the library prints nothing): warnings, the estimate, placement progress.
+/// The set-up's extras beside its Callbacks: the estimate, and the memory to check it against.
 struct TriaxialSetup {
-    WarningSink warn;
-    std::function<void(const TriaxialEstimate&)> estimate;         ///< once, before the specimen is placed (not on resume)
-    std::function<void(std::size_t placed, std::size_t total)> placing;  ///< every 1000 bodies; may throw to stop
-    double availableMemoryBytes = 0;                              ///< 0: MemAvailable (run_estimate.h)
+    std::function<void(const TriaxialEstimate&)> estimate;  ///< once, before the specimen is placed (not on resume)
+    double availableMemoryBytes = 0;                       ///< 0: MemAvailable (run_estimate.h)
 };
 
 class TriaxialRun {
@@ -46,13 +45,17 @@ public:
     /// run folder (not a file, writable), the memory estimate, the time step's stability and initial
     /// overlaps; on resume the checkpoint's checksum and config (checkpoint_guard.h). Throws
     /// lsgrain::Error naming the file or folder; filesystem errors and std::bad_alloc come as one too.
-    TriaxialRun(const TriaxialConfig& config, std::string dir, bool resume, const WarningSink& warn = {});
-    TriaxialRun(const TriaxialConfig& config, std::string dir, bool resume, const TriaxialSetup& setup);
+    /// Progress while placing ("placing", done of total "bodies", every 1000); a stop there throws
+    /// Interrupted with nothing written.
+    TriaxialRun(const TriaxialConfig& config, std::string dir, bool resume, const Callbacks& callbacks = {},
+                const TriaxialSetup& setup = {});
     ~TriaxialRun();
 
-    /// Runs until done, or until stop() returns true (then writes a checkpoint and returns false).
-    /// progress() is called every 100 steps.
-    bool run(const std::function<void(const TriaxialStatus&)>& progress = {}, const std::function<bool()>& stop = {});
+    /// Runs until done. Progress every 100 steps ("compression" in "steps", then "shear", done of
+    /// total in "% axial strain", with the time left; status() has the details). A stop writes a
+    /// checkpoint and throws Interrupted; a TriaxialRun with resume continues it bit-identically.
+    /// These callbacks (warn included) serve the run; the constructor's served the set-up.
+    void run(const Callbacks& callbacks = {});
 
     const Simulation& simulation() const;
     const TriaxialStatus& status() const;
@@ -60,7 +63,7 @@ public:
     TriaxialResult result() const;
 
 private:
-    bool runSteps(const std::function<void(const TriaxialStatus&)>& progress, const std::function<bool()>& stop);
+    void runSteps();
     struct Impl;
     std::unique_ptr<Impl> m_;
 };

@@ -39,7 +39,7 @@ struct TriaxialRun::Impl {
     RunState st;
     TriaxialStatus status;
     double solidVolume = 0, d50 = 0, density = 0;
-    WarningSink warn;
+    Callbacks cb;  // the set-up's, then the running run()'s
     TriaxialSetup setup;
     std::string stage;  // what the set-up is doing, for an out-of-memory message
 
@@ -69,8 +69,8 @@ struct TriaxialRun::Impl {
 
     void writeRow();                                   // triaxial_recorder.cpp
     void append(const std::string& name, const std::string& text) const;
-    /// VTK files and the contact records (contacts/contacts_STEP.bin and .csv, micro/contact_snapshot.h).
-    void snapshot(bool withVtk = true);
+    /// VTK files (bodies, contacts, walls) and the contact records (contacts/contacts_STEP.bin and .csv), at one time.
+    void snapshot();
     TriaxialResult result() const;
     void writeSummary() const;
     void checkpoint() const;                           // triaxial_run_state.cpp
