@@ -130,7 +130,7 @@ def main(d):
             ax.plot(centres, x, color="0.75", lw=0.6)
         ax.fill_between(centres, h.min(0), h.max(0), color=lcol[lv], alpha=0.25, label="min-max")
         ax.plot(centres, h.mean(0), color=lcol[lv], lw=2, label="mean")
-        ax.set_xscale("log")
+        mm_ticks(ax, centres.min(), centres.max())
         ax.set_title(f"{lv:g} % mass loss")
         ax.set_xlabel("$r_a$ (mm), convex vertices")
     axs[0][0].set_ylabel("fraction of vertices per bin (-)")
@@ -141,7 +141,7 @@ def main(d):
         fig, ax = plt.subplots(figsize=(4.6, 3.4))
         for lv in levels:
             ax.plot(centres, hist[(p, lv)], color=lcol[lv], label=f"{lv:g} %")
-        ax.set_xscale("log")
+        mm_ticks(ax, centres.min(), centres.max())
         ax.set_xlabel("$r_a$ (mm), convex vertices")
         ax.set_ylabel("fraction of vertices per bin (-)")
         ax.set_title(p)

@@ -336,6 +336,15 @@ def test_fig1a_ticks_are_plain_millimetres(tmp_path, saved, grading):
     assert all(re.fullmatch(r"\d+(\.\d+)?", s) for s in shown), "tick labels %s are not plain millimetres" % shown
     if grading:
         assert {"31.5", "40", "50", "63"} <= set(shown), shown
+    # The r_a axes (fig6_ra, ra/STEM.png) are log axes in mm too: plain numbers, not 10^-1.
+    for name in ("fig6_ra.png", "p0.png"):
+        for ax in saved[name].axes:
+            saved[name].canvas.draw()
+            x0, x1 = ax.get_xlim()
+            shown = [t.get_text() for t in ax.get_xticklabels(which="both")
+                     if t.get_visible() and t.get_text() and x0 <= t.get_position()[0] <= x1]
+            assert "(mm)" in ax.get_xlabel() and len(shown) >= 3, (name, shown)
+            assert all(re.fullmatch(r"\d+(\.\d+)?", s) for s in shown), "%s: tick labels %s" % (name, shown)
 
 
 def test_runs_written_before_the_column_rename_still_plot(tmp_path, saved):
