@@ -4,7 +4,7 @@
 # shape study on them (indices and APSS asperity radii per level, figures, report), and run the
 # paper's study small: a 48-particle LS-DEM triaxial test and its micromechanics at 0, 20 and 30 %
 # abrasion, and the comparison figures (docs/examples/study_small.toml).
-# Results go to ${1:-out}/ (the study part took 4 min 46 s on 2 shared cores, the rest ~4 min).
+# Results go to ${1:-out}/ (on 2 cores: the build 7.5 min, the study part 4 min, the rest 1 min; README).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
