@@ -38,7 +38,8 @@ struct Callbacks {
     std::function<bool()> stop;                        ///< true: stop as soon as possible
 
     bool stopping() const { return stop && stop(); }
-    /// Throws Interrupted("interrupted WHAT") when stopping().
+    /// Throws Interrupted("interrupted WHAT") when stopping(). (Builds `what` on every call: in a
+    /// per-step loop, test stopping() first.)
     void checkStop(const std::string& what) const;
     /// Calls progress (filling p.text from the other fields when it is empty).
     void report(Progress p) const;

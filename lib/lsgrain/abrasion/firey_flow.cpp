@@ -208,7 +208,7 @@ void FireyFlow::advanceTo(double fraction, double tolerance, const Callbacks& cb
     if (!(fraction > 0.0 && fraction < 1.0)) throw Error("mass-loss target must lie in (0, 1)");
     double rate = 0.0;  // d(loss)/dt of the last step, to see the target coming
     while (massLoss() < fraction - tolerance) {
-        cb.checkStop("during the abrasion at " + num(100.0 * massLoss()) + " % mass loss");
+        if (cb.stopping()) throw Interrupted("interrupted during the abrasion at " + num(100.0 * massLoss()) + " % mass loss");
         double dt = m.stableDt();
         const double before = massLoss();
         if (rate <= 0.0 || before + 2.0 * rate * dt >= fraction - tolerance) {
