@@ -1,1 +1,2 @@
 add_subdirectory(lsgrain)
+add_subdirectory(liggghts)

@@ -51,6 +51,7 @@ add_library(lsgrain
   lsgrain/dem/broad_phase.cpp
   lsgrain/dem/contact_geometry.cpp
   lsgrain/dem/contact_law.cpp
+  lsgrain/dem/pair_contact.cpp
   lsgrain/dem/simulation.cpp
   lsgrain/dem/body_states.cpp
   lsgrain/dem/vtk_snapshots.cpp
@@ -60,7 +61,7 @@ add_library(lsgrain
   lsgrain/dem/specimen.cpp
   lsgrain/dem/simulation_state.cpp
   lsgrain/triaxial/triaxial_config.cpp
-  lsgrain/triaxial/shape_library.cpp
+  lsgrain/dem/shape_library.cpp
   lsgrain/triaxial/triaxial_run.cpp
   lsgrain/triaxial/triaxial_recorder.cpp
   lsgrain/triaxial/triaxial_run_state.cpp
@@ -110,3 +111,27 @@ install(TARGETS lsgrain EXPORT lsgrainTargets
 install(DIRECTORY lsgrain DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h"
         PATTERN "shape_json.h" EXCLUDE PATTERN "triaxial_run_impl.h" EXCLUDE)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/lsgrain/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lsgrain)
+
+# The LIGGGHTS styles (issue 16): pair lsgrain, fix lsgrain/nve, the contact-history fix, built
+# where Debian's libliggghts-dev and OpenMPI are installed (scripts/setup.sh installs them).
+# LIGGGHTS's headers are flat (error.h, memory.h, version.h, ...): -iquote keeps them away from
+# <...> includes. Never define SUPERQUADRIC_ACTIVE_FLAG: Debian built without it (class layouts).
+find_path(LSGRAIN_LIGGGHTS_INCLUDE lammps.h PATHS /usr/include/liggghts NO_DEFAULT_PATH)
+find_library(LSGRAIN_LIGGGHTS_LIBRARY liggghts)
+find_package(MPI COMPONENTS CXX QUIET)
+if(LSGRAIN_LIGGGHTS_INCLUDE AND LSGRAIN_LIGGGHTS_LIBRARY AND MPI_CXX_FOUND)
+  set(LSGRAIN_HAVE_LIGGGHTS ON CACHE INTERNAL "")
+  add_library(lsgrain_liggghts
+    lsgrain/liggghts/collective.cpp
+    lsgrain/liggghts/pair_lsgrain.cpp
+    lsgrain/liggghts/fix_lsgrain_nve.cpp
+    lsgrain/liggghts/styles.cpp)
+  add_library(lsgrain::liggghts ALIAS lsgrain_liggghts)
+  target_link_libraries(lsgrain_liggghts PUBLIC lsgrain MPI::MPI_CXX ${LSGRAIN_LIGGGHTS_LIBRARY})
+  target_compile_options(lsgrain_liggghts PRIVATE -Wall -Wextra -Wno-unused-parameter -iquote ${LSGRAIN_LIGGGHTS_INCLUDE})
+  install(TARGETS lsgrain_liggghts LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})  # not in the export: it needs MPI
+  message(STATUS "lsgrain: LIGGGHTS found (${LSGRAIN_LIGGGHTS_LIBRARY}): building lsgrain_liggghts and lsgrain-liggghts")
+else()
+  set(LSGRAIN_HAVE_LIGGGHTS OFF CACHE INTERNAL "")
+  message(STATUS "lsgrain: LIGGGHTS or MPI not found: no lsgrain-liggghts (scripts/setup.sh installs liggghts libliggghts-dev)")
+endif()

@@ -90,3 +90,32 @@ if(TARGET lsgrain_python AND TARGET lsgrain_cli)
   set_tests_properties(python.pytest PROPERTIES LABELS python TIMEOUT 900 ENVIRONMENT
     "PYTHONPATH=$<TARGET_FILE_DIR:lsgrain_python>;LSGRAIN_CLI=$<TARGET_FILE:lsgrain_cli>;LSGRAIN_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
 endif()
+
+# LIGGGHTS with our styles against our engine (issue 16), on 1, 2 and 4 MPI ranks
+# (--oversubscribe: this machine has 2 cores; OMPI_ALLOW_RUN_AS_ROOT: CI runs as root).
+if(LSGRAIN_HAVE_LIGGGHTS)
+  add_executable(test_liggghts liggghts/test_liggghts.cpp liggghts/liggghts_session.cpp)
+  target_link_libraries(test_liggghts PRIVATE lsgrain::liggghts)
+  target_compile_options(test_liggghts PRIVATE -Wall -Wextra -Wno-unused-parameter -iquote ${LSGRAIN_LIGGGHTS_INCLUDE})
+  set(LSGRAIN_LIGGGHTS_TMP ${CMAKE_CURRENT_BINARY_DIR}/liggghts_tmp)
+  file(MAKE_DIRECTORY ${LSGRAIN_LIGGGHTS_TMP})
+  set(mpirun ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG})
+  foreach(np 1 2)
+    file(MAKE_DIRECTORY ${LSGRAIN_LIGGGHTS_TMP}/pair_np${np})
+    add_test(NAME liggghts.pair.np${np} COMMAND ${mpirun} ${np} $<TARGET_FILE:test_liggghts> pair
+             ${LSGRAIN_LIGGGHTS_TMP}/pair_np${np} ${PROJECT_SOURCE_DIR}/assets)
+  endforeach()
+  foreach(np 1 2 4)
+    file(MAKE_DIRECTORY ${LSGRAIN_LIGGGHTS_TMP}/packing_np${np})
+    add_test(NAME liggghts.packing.np${np} COMMAND ${mpirun} ${np} $<TARGET_FILE:test_liggghts> packing
+             ${LSGRAIN_LIGGGHTS_TMP}/packing_np${np} ${PROJECT_SOURCE_DIR}/assets ${LSGRAIN_LIGGGHTS_TMP}/packing_np${np}.txt)
+    set_tests_properties(liggghts.packing.np${np} PROPERTIES FIXTURES_SETUP liggghts_packing)
+  endforeach()
+  add_test(NAME liggghts.agree COMMAND $<TARGET_FILE:test_liggghts> agree ${LSGRAIN_LIGGGHTS_TMP}/packing_np1.txt
+           ${LSGRAIN_LIGGGHTS_TMP}/packing_np2.txt ${LSGRAIN_LIGGGHTS_TMP}/packing_np4.txt)
+  set_tests_properties(liggghts.agree PROPERTIES FIXTURES_REQUIRED liggghts_packing)
+  set_tests_properties(liggghts.pair.np1 liggghts.pair.np2 liggghts.packing.np1 liggghts.packing.np2 liggghts.packing.np4 liggghts.agree
+                       PROPERTIES LABELS liggghts ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+else()
+  message(STATUS "lsgrain: the LIGGGHTS tests are skipped: LIGGGHTS or MPI not found")
+endif()

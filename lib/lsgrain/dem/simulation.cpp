@@ -82,14 +82,6 @@ void Simulation::validateStart()
     started_ = true;
 }
 
-double Simulation::motion(int i, const Eigen::Vector3d& x0, const Eigen::Quaterniond& q0) const
-{
-    const Body& b = bodies_[std::size_t(i)];
-    const Eigen::Quaterniond d = q0.conjugate() * b.q;
-    const double angle = 2 * std::atan2(d.vec().norm(), std::abs(d.w()));
-    return (b.x - x0).norm() + angle * shape(b.shape).boundingRadius();
-}
-
 void Simulation::updateContactList()
 {
     const double skin = broad_.skin();
@@ -124,61 +116,14 @@ void Simulation::updateContactList()
 void Simulation::evaluate(Contact& c, double dt) const
 {
     const Body& A = bodies_[std::size_t(c.a)];
-    const Shape& sa = shape(A.shape);
-    const Pose& pa = poses_[std::size_t(c.a)];
-    const NodeWeight weight = law_->weight();
-    c.samples = 0;
-    c.rebuilds = 0;
-    Eigen::Vector3d vRel;
-    double mEff, mu;
     if (!isWallSide(c.b)) {
         const Body& B = bodies_[std::size_t(c.b)];
-        const Shape& sb = shape(B.shape);
-        const Pose& pb = poses_[std::size_t(c.b)];
-        ShapeAccessor accA(sa.grid().tree()), accB(sb.grid().tree());
-        // One-direction rule: the smaller body's nodes; equal radii: the smaller centroid (x, y, z).
-        const bool firstMaster = sa.boundingRadius() != sb.boundingRadius() ? sa.boundingRadius() < sb.boundingRadius()
-                                                                             : std::lexicographical_compare(A.x.data(), A.x.data() + 3, B.x.data(), B.x.data() + 3);
-        double moved = c.nearValid ? motion(c.a, c.xa0, c.qa0) + motion(c.b, c.xb0, c.qb0) : 1e300;
-        if (!o_.bothDirections && c.firstIsMaster != firstMaster) moved = 1e300;  // the other body's nodes now
-        if (moved > 0.9 * margin_) {
-            c.firstIsMaster = firstMaster;
-            c.nearA.clear(), c.nearB.clear();
-            if (o_.bothDirections || firstMaster) c.samples += nearNodesInShape(sa, pa, sb, pb, accB, margin_, c.nearA);
-            if (o_.bothDirections || !firstMaster) c.samples += nearNodesInShape(sb, pb, sa, pa, accA, margin_, c.nearB);
-            c.xa0 = A.x, c.qa0 = A.q, c.xb0 = B.x, c.qb0 = B.q, c.nearValid = true;
-            ++c.rebuilds;
-            moved = 0;
-        }
-        // phi changes no faster than the motion (1.2: slack for the trilinear interpolant's slope)
-        const double reach = 1.2 * moved + 1e-12 * margin_;
-        const Eigen::Vector3d centre = 0.5 * (A.x + B.x);
-        NodeSums ab, ba;
-        c.samples += nodesInShape(sa, pa, sb, pb, accB, c.nearA, reach, weight, centre, ab);
-        c.samples += nodesInShape(sb, pb, sa, pa, accA, c.nearB, reach, weight, centre, ba);
-        c.geometry = o_.bothDirections ? combinePair(ab, ba, centre) : firstMaster ? oneDirection(ab, true, centre) : oneDirection(ba, false, centre);
-        const Eigen::Vector3d& p = c.geometry.point;
-        vRel = A.v + A.w.cross(p - A.x) - (B.v + B.w.cross(p - B.x));
-        mEff = sa.mass() * sb.mass() / (sa.mass() + sb.mass());
-        mu = o_.friction;
+        c.eval = evaluateBodyPair(shape(A.shape), A, poses_[std::size_t(c.a)], shape(B.shape), B, poses_[std::size_t(c.b)], *law_,
+                                  PairContactOptions{margin_, o_.bothDirections, o_.friction}, dt, c, c.history);
     } else {
-        const Wall& w = walls_[std::size_t(wallOfSide(c.b))];
-        const Eigen::Vector3d q0 = c.nearValid ? c.xb0 : w.point;
-        double moved = c.nearValid ? motion(c.a, c.xa0, c.qa0) + std::abs(w.normal.dot(w.point - q0)) : 1e300;
-        if (moved > 0.9 * margin_) {
-            c.samples += nearNodesToPlane(sa, pa, w.point, w.normal, margin_, c.nearA);
-            c.xa0 = A.x, c.qa0 = A.q, c.xb0 = w.point, c.nearValid = true;
-            ++c.rebuilds;
-            moved = 0;
-        }
-        NodeSums s;
-        c.samples += nodesInPlane(sa, pa, w.point, w.normal, c.nearA, 1.0000001 * moved + 1e-12 * margin_, weight, A.x, s);
-        c.geometry = fromOneSide(s, A.x);
-        vRel = A.v + A.w.cross(c.geometry.point - A.x) - w.velocity;
-        mEff = sa.mass();
-        mu = w.friction;
+        c.eval = evaluateBodyWall(shape(A.shape), A, poses_[std::size_t(c.a)], walls_[std::size_t(wallOfSide(c.b))], *law_, margin_, dt, c,
+                                  c.history);
     }
-    c.force = law_->force(c.geometry, vRel, mEff, mu, dt, c.history);
 }
 
 void Simulation::computeForces()
@@ -210,9 +155,9 @@ void Simulation::forces(double dt)
     nodeListBuilds_ = 0;
     pairs_ = long(contacts_.size());
     for (const Contact& c : contacts_) {
-        samples_ += c.samples;
-        nodeListBuilds_ += c.rebuilds;
-        const ContactGeometry& g = c.geometry;
+        samples_ += c.eval.samples;
+        nodeListBuilds_ += c.eval.rebuilds;
+        const ContactGeometry& g = c.eval.geometry;
         if (!g.touching()) continue;
         const Shape& sa = shape(bodies_[std::size_t(c.a)].shape);
         const double rMin = !isWallSide(c.b) ? std::min(sa.boundingRadius(), shape(bodies_[std::size_t(c.b)].shape).boundingRadius())
@@ -222,18 +167,19 @@ void Simulation::forces(double dt)
             throw Error(std::string(steps_ == 0 && dt == 0 ? "simulation: initial overlap" : "simulation: blow-up") + " between body " +
                         std::to_string(c.a) + " and " + bodyName(c.b) + ": " + (g.deep ? "a node lies deep inside" : num(g.depth) + " m deep") +
                         " (limit " + num(limit) + " m)");
-        const ContactForce& f = c.force;
-        const Eigen::Vector3d Ft = f.normal + f.tangential;
-        F_[std::size_t(c.a)] += Ft;
-        T_[std::size_t(c.a)] += f.moment + (g.centre - bodies_[std::size_t(c.a)].x).cross(Ft);
+        const ContactForce& f = c.eval.force;
+        const bool wall = isWallSide(c.b);
+        const ContactLoads l = contactLoads(c.eval, bodies_[std::size_t(c.a)].x, bodies_[std::size_t(wall ? c.a : c.b)].x);
+        F_[std::size_t(c.a)] += l.force;
+        T_[std::size_t(c.a)] += l.torqueA;
         stiffness_[std::size_t(c.a)] += f.stiffness;
-        if (!isWallSide(c.b)) {
-            F_[std::size_t(c.b)] -= Ft;
-            T_[std::size_t(c.b)] -= f.moment + (g.centre - bodies_[std::size_t(c.b)].x).cross(Ft);
+        if (!wall) {
+            F_[std::size_t(c.b)] -= l.force;
+            T_[std::size_t(c.b)] -= l.torqueB;
             stiffness_[std::size_t(c.b)] += f.stiffness;
         } else {
             Wall& w = walls_[std::size_t(wallOfSide(c.b))];
-            w.force -= Ft;
+            w.force -= l.force;
             ++w.contacts;
             w.stiffness += f.stiffness;
         }

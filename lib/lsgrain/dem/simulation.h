@@ -1,13 +1,15 @@
 // Simulation: the LS-DEM engine (paper section 4.1; issue 5). Shapes are shared, bodies are state,
 // walls are planes under external control; a ContactLaw gives the forces. One step() is velocity
 // Verlet (dem/rigid_body.h): half kick, drift, forces at the new positions, half kick. Forces are
-// computed per contact in parallel (TBB) and summed onto bodies serially in the contact list's
+// computed per contact in parallel (TBB; dem/pair_contact.h, the same code LIGGGHTS runs) and summed onto bodies serially in the contact list's
 // fixed order, so trajectories are bit-identical whatever the thread count.
 // Units: SI (m, s, kg, N, J).
 #pragma once
 #include "lsgrain/dem/broad_phase.h"
-#include "lsgrain/dem/contact_side.h"
 #include "lsgrain/dem/contact_law.h"
+#include "lsgrain/dem/contact_record.h"
+#include "lsgrain/dem/contact_side.h"
+#include "lsgrain/dem/pair_contact.h"
 #include "lsgrain/dem/rigid_body.h"
 #include "lsgrain/dem/shape.h"
 #include "lsgrain/dem/wall.h"
@@ -36,19 +38,6 @@ struct SimulationOptions {
     /// body with the smaller bounding radius, ties broken by the lexicographically smaller
     /// centroid, so the choice never depends on the body order.
     bool bothDirections = true;
-};
-
-/// One touching contact, as the last step saw it (forces on body a, world frame).
-struct ContactRecord {
-    int a = 0, b = 0;              ///< bodies; b: a body, or a wall side (dem/contact_side.h)
-    Eigen::Vector3d point, normal; ///< m; unit, from b towards a
-    Eigen::Vector3d fn, ft;        ///< N, on a
-    double overlap = 0;            ///< deepest node, m
-    int nodes = 0;                 ///< penetrating nodes (both directions)
-    int nodesA = 0;                ///< of them, a's nodes inside b
-    bool sliding = false;
-    bool withWall() const { return isWallSide(b); }
-    int wall() const { return wallOfSide(b); }  ///< when withWall()
 };
 
 class Simulation {
@@ -101,24 +90,15 @@ public:
     void load(std::istream& in);
 
 private:
-    struct Contact {
+    struct Contact : NodeCache {                   // the node lists: dem/pair_contact.h
         int a = 0, b = 0;                          // b: a body or a wall side (contact_side.h)
-        NodeList nearA, nearB;                     // nodes that may touch, valid while the motion bound < margin
-        Eigen::Vector3d xa0, xb0;                  // poses when the lists were built
-        Eigen::Quaterniond qa0, qb0;
-        bool nearValid = false;
-        bool firstIsMaster = true;                 // one-direction rule: whose nodes were listed
         ContactHistory history;
-        ContactGeometry geometry;                  // last evaluation
-        ContactForce force;
-        long samples = 0;
-        int rebuilds = 0;
+        ContactEvaluation eval;                    // last evaluation
     };
     void validateStart();
     void updateContactList();
     void evaluate(Contact& c, double dt) const;
     void forces(double dt);
-    double motion(int body, const Eigen::Vector3d& x0, const Eigen::Quaterniond& q0) const;
 
     std::vector<std::shared_ptr<const Shape>> shapes_;
     std::shared_ptr<const ContactLaw> law_;

@@ -7,7 +7,7 @@
 #include "lsgrain/error.h"
 #include "lsgrain/micro/micro_measures.h"
 #include "lsgrain/triaxial/checkpoint_guard.h"
-#include "lsgrain/triaxial/shape_library.h"
+#include "lsgrain/dem/shape_library.h"
 #include "lsgrain/triaxial/triaxial_run_impl.h"
 #include "lsgrain/triaxial/triaxial_specimen.h"
 

@@ -1,4 +1,4 @@
-#include "lsgrain/triaxial/shape_library.h"
+#include "lsgrain/dem/shape_library.h"
 
 #include "lsgrain/error.h"
 #include "lsgrain/io/vdb_file.h"

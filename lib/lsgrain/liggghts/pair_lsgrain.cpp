@@ -1,0 +1,359 @@
+#include "lsgrain/liggghts/pair_lsgrain.h"
+#include "lsgrain/liggghts/collective.h"
+
+#include "lsgrain/dem/shape_library.h"
+#include "lsgrain/error.h"
+
+#include "atom.h"
+#include "atom_vec_ellipsoid.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neigh_request.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+using namespace LAMMPS_NS;
+
+namespace lsgrain {
+namespace {
+
+constexpr int kHistory = 4;       // shear x y z (N, on the lower tag), sliding (0 | 1)
+constexpr double kMaxOverlap = 0.25;  // blow-up: overlap / smaller bounding radius (SimulationOptions)
+
+// Loaded once per rank: pair_style re-definitions and read_restart reuse them.
+std::map<std::string, std::vector<std::shared_ptr<const Shape>>>& loadedLibraries()
+{
+    static std::map<std::string, std::vector<std::shared_ptr<const Shape>>> m;
+    return m;
+}
+
+bool yesNo(const std::string& key, const std::string& v)
+{
+    if (v == "yes") return true;
+    if (v == "no") return false;
+    throw Error("pair_style lsgrain: " + key + " must be yes or no, not '" + v + "'");
+}
+
+}  // namespace
+
+LiggghtsPairSettings parsePairSettings(const std::vector<std::string>& a)
+{
+    LiggghtsPairSettings s;
+    bool haveKn = false, haveKs = false, haveLaw = false;
+    for (std::size_t k = 0; k < a.size(); k += 2) {
+        const std::string& key = a[k];
+        if (k + 1 >= a.size()) throw Error("pair_style lsgrain: keyword '" + key + "' needs a value");
+        const std::string& v = a[k + 1];
+        auto number = [&](double lo) {
+            char* end = nullptr;
+            const double x = std::strtod(v.c_str(), &end);
+            if (v.empty() || *end || !std::isfinite(x) || !(x >= lo))
+                throw Error("pair_style lsgrain: " + key + " must be a number >= " + num(lo) + ", not '" + v + "'");
+            return x;
+        };
+        if (key == "library") s.library = v;
+        else if (key == "grid") s.grid = v;
+        else if (key == "density") s.density = number(1e-300);
+        else if (key == "nodes") s.nodes = int(number(1));
+        else if (key == "scale") s.scale = number(1e-300);
+        else if (key == "margin") s.margin = number(0);
+        else if (key == "friction") s.friction = number(0);
+        else if (key == "both_directions") s.bothDirections = yesNo(key, v);
+        else if (key == "no_attraction") s.law.noAttraction = yesNo(key, v);
+        else if (key == "kn") s.law.kn = number(0), haveKn = true;
+        else if (key == "ks") s.law.ks = number(0), haveKs = true;
+        else if (key == "kn_area") s.law.knArea = number(0);
+        else if (key == "ks_area") s.law.ksArea = number(0);
+        else if (key == "restitution") s.law.restitution = number(1e-300);
+        else if (key == "damping_ratio") s.law.dampingRatio = number(0);
+        else if (key == "law") {
+            haveLaw = true;
+            if (v == "node") s.law.mode = LinearLawParams::Mode::node;
+            else if (v == "traction") s.law.mode = LinearLawParams::Mode::traction;
+            else if (v == "deepest") s.law.mode = LinearLawParams::Mode::deepest;
+            else throw Error("pair_style lsgrain: law must be node, traction or deepest, not '" + v + "'");
+        } else
+            throw Error("pair_style lsgrain: unknown keyword '" + key + "'");
+    }
+    if (s.library.empty()) throw Error("pair_style lsgrain: 'library FILE' is required");
+    if (!(s.density > 0)) throw Error("pair_style lsgrain: 'density RHO' (kg/m^3) is required");
+    if (s.nodes < 1) throw Error("pair_style lsgrain: 'nodes N' is required");
+    if (!haveLaw) throw Error("pair_style lsgrain: 'law node|traction|deepest' is required");
+    if (s.law.mode != LinearLawParams::Mode::traction && !(haveKn && haveKs))
+        throw Error("pair_style lsgrain: 'kn' and 'ks' (N/m) are required");
+    return s;
+}
+
+std::vector<std::string> readShapeLibraryFile(const std::string& path)
+{
+    std::ifstream in(path);
+    if (!in) throw Error(path + ": cannot read the shape library file");
+    const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+    std::vector<std::string> files;
+    std::string line;
+    for (int n = 1; std::getline(in, line); ++n) {
+        const auto hash = line.find('#');
+        if (hash != std::string::npos) line.erase(hash);
+        line.erase(0, line.find_first_not_of(" \t\r"));
+        line.erase(line.find_last_not_of(" \t\r") + 1);
+        if (line.empty()) continue;
+        const std::filesystem::path p = std::filesystem::path(line).is_absolute() ? std::filesystem::path(line) : dir / line;
+        if (!std::filesystem::is_regular_file(p))
+            throw Error(path + ":" + std::to_string(n) + ": no such shape file " + p.string());
+        files.push_back(p.string());
+    }
+    if (files.empty()) throw Error(path + ": the shape library lists no files");
+    return files;
+}
+
+PairLsgrain::PairLsgrain(LAMMPS* l) : Pair(l)
+{
+    single_enable = 0;
+    restartinfo = 1;
+    one_coeff = 1;
+    no_virial_fdotr_compute = 1;
+}
+
+PairLsgrain::~PairLsgrain()
+{
+    if (allocated) {
+        memory->destroy(setflag);
+        memory->destroy(cutsq);
+    }
+}
+
+void PairLsgrain::allocate()
+{
+    allocated = 1;
+    const int n = atom->ntypes;
+    memory->create(setflag, n + 1, n + 1, "pair:setflag");
+    memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+    for (int i = 0; i <= n; i++)
+        for (int j = 0; j <= n; j++) setflag[i][j] = 0;
+}
+
+void PairLsgrain::apply(const std::vector<std::string>& args)
+{
+    // Every rank parses and loads; a failure anywhere is one ERROR line from rank 0 (error->all).
+    LiggghtsPairSettings s;
+    std::shared_ptr<const ContactLaw> law;
+    std::vector<std::shared_ptr<const Shape>> shapes;
+    const std::string failure = firstFailure(world, [&] {
+        s = parsePairSettings(args);
+        law = std::make_shared<LinearContactLaw>(s.law);
+        const std::vector<std::string> files = readShapeLibraryFile(s.library);
+        std::string key = s.grid + "|" + num(s.density) + "|" + std::to_string(s.nodes) + "|" + num(s.scale);
+        for (const auto& f : files) key += "|" + f;
+        auto& lib = loadedLibraries()[key];
+        if (lib.empty()) {
+            ShapeLibraryOptions o;
+            o.grid = s.grid, o.density = s.density, o.nodes = s.nodes, o.scale = s.scale;
+            lib = loadShapeLibrary(files, o);
+        }
+        shapes = lib;
+    });
+    if (!failure.empty()) error->all(FLERR, failure.c_str());
+    if (shapes != shapes_) cache_.clear();
+    s_ = s, args_ = args, shapes_ = shapes, law_ = law;
+    double dx = 1e300;
+    maxRadius_ = 0;
+    for (const auto& sh : shapes_) dx = std::min(dx, sh->voxelSize()), maxRadius_ = std::max(maxRadius_, sh->boundingRadius());
+    margin_ = s_.margin > 0 ? s_.margin : dx;  // Simulation's default: one voxel of the finest shape
+}
+
+void PairLsgrain::settings(int narg, char** arg)
+{
+    apply(std::vector<std::string>(arg, arg + narg));
+}
+
+void PairLsgrain::coeff(int narg, char** arg)
+{
+    if (narg != 2 || std::strcmp(arg[0], "*") != 0 || std::strcmp(arg[1], "*") != 0)
+        error->all(FLERR, "pair_coeff for lsgrain: use 'pair_coeff * *' (the atom type is the shape index)");
+    if (!allocated) allocate();
+    for (int i = 1; i <= atom->ntypes; i++)
+        for (int j = i; j <= atom->ntypes; j++) setflag[i][j] = 1;
+}
+
+Body PairLsgrain::body(int i) const
+{
+    const auto* av = static_cast<const AtomVecEllipsoid*>(atom->style_match("ellipsoid"));
+    const double* q = av->bonus[atom->ellipsoid[i]].quat;
+    Body b;
+    b.shape = atom->type[i] - 1;
+    b.x = Eigen::Vector3d(atom->x[i][0], atom->x[i][1], atom->x[i][2]);
+    b.q = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+    b.v = Eigen::Vector3d(atom->v[i][0], atom->v[i][1], atom->v[i][2]);
+    b.w = Eigen::Vector3d(atom->omega[i][0], atom->omega[i][1], atom->omega[i][2]);
+    return b;
+}
+
+void PairLsgrain::checkAtoms()
+{
+    // Collective: every rank checks its atoms, rank 0 reports the first problem.
+    const std::string failure = firstFailure(world, [&] {
+        if (atom->ntypes > int(shapes_.size()))
+            throw Error("pair lsgrain: " + std::to_string(atom->ntypes) + " atom types but the library " + s_.library + " has " +
+                        std::to_string(shapes_.size()) + " shapes (type t is shape t)");
+        for (int i = 0; i < atom->nlocal; i++) {
+            const std::string who = "pair lsgrain: atom " + std::to_string(atom->tag[i]);
+            if (atom->ellipsoid[i] < 0) throw Error(who + " has no orientation (set its ellipsoid shape)");
+            const Shape& sh = shapeOfType(atom->type[i]);
+            if (atom->radius[i] < sh.boundingRadius() * (1 - 1e-12))
+                throw Error(who + ": radius " + num(atom->radius[i]) + " m is below its shape's bounding radius " + num(sh.boundingRadius()) + " m");
+        }
+    });
+    if (!failure.empty()) error->all(FLERR, failure.c_str());
+}
+
+void PairLsgrain::init_style()
+{
+    if (!atom->radius_flag || !atom->omega_flag || !atom->torque_flag || !atom->style_match("ellipsoid"))
+        error->all(FLERR, "pair lsgrain needs 'atom_style hybrid granular ellipsoid'");
+    if (force->newton_pair) error->all(FLERR, "pair lsgrain needs 'newton off' (contact history)");
+    if (comm->ghost_velocity == 0) error->all(FLERR, "pair lsgrain needs 'communicate single vel yes'");
+    if (!atom->tag_enable) error->all(FLERR, "pair lsgrain needs atom IDs");
+    checkAtoms();
+    if (modify->find_fix("contacthistory") < 0) {
+        const char* a[] = {"contacthistory", "all", "contacthistory", "4", "shearx", "0", "sheary", "0", "shearz", "0", "sliding", "0"};
+        modify->add_fix(12, const_cast<char**>(a));
+    }
+    int r = neighbor->request(this);
+    neighbor->requests[r]->half = 0;
+    neighbor->requests[r]->gran = 1;
+    r = neighbor->request(this);
+    neighbor->requests[r]->id = 1;
+    neighbor->requests[r]->half = 0;
+    neighbor->requests[r]->granhistory = 1;
+    neighbor->requests[r]->dnum = kHistory;
+}
+
+void PairLsgrain::init_list(int id, NeighList* l)
+{
+    if (id == 0) list = l;
+    else if (id == 1) listgranhistory = l;
+}
+
+double PairLsgrain::init_one(int i, int j)
+{
+    return shapeOfType(i).boundingRadius() + shapeOfType(j).boundingRadius();
+}
+
+void PairLsgrain::compute(int eflag, int vflag)
+{
+    if (eflag || vflag) ev_setup(eflag, vflag);
+    else evflag = 0;
+    computeflag = 1;
+    ++pass_;
+    const bool setup = update->setupflag;
+    const double dt = setup ? 0.0 : update->dt;  // Simulation::computeForces: dt = 0 before the first step
+    const int nlocal = atom->nlocal;
+    int* tag = atom->tag;
+    double **f = atom->f, **tq = atom->torque;
+    int** touch = list->listgranhistory->firstneigh;
+    double** hist = list->listgranhistory->firstdouble;
+    const PairContactOptions po{margin_, s_.bothDirections, s_.friction};
+    contactsLast = samplesLast = rebuildsLast = 0;
+    for (int ii = 0; ii < list->inum; ii++) {
+        const int i = list->ilist[ii];
+        const int* jl = list->firstneigh[i];
+        for (int jj = 0; jj < list->numneigh[i]; jj++) {
+            const int j = jl[jj] & NEIGHMASK;
+            // The lower tag is the first body: both ranks of a pair across a boundary do the same arithmetic.
+            const int a = tag[i] < tag[j] ? i : j, b = a == i ? j : i;
+            double* h = &hist[i][kHistory * jj];
+            const Shape &sa = shapeOfType(atom->type[a]), &sb = shapeOfType(atom->type[b]);
+            const Body A = body(a), B = body(b);
+            if ((A.x - B.x).norm() >= sa.boundingRadius() + sb.boundingRadius()) {
+                touch[i][jj] = 0;
+                std::fill(h, h + kHistory, 0.0);
+                continue;
+            }
+            CachedNodes& cached = cache_[(std::uint64_t(std::uint32_t(tag[a])) << 32) | std::uint32_t(tag[b])];
+            cached.used = pass_;
+            ContactHistory ch;
+            ch.shear = Eigen::Vector3d(h[0], h[1], h[2]);
+            ch.sliding = h[3] != 0;
+            const Pose pa{A.q.toRotationMatrix(), A.x}, pb{B.q.toRotationMatrix(), B.x};
+            const ContactEvaluation e = evaluateBodyPair(sa, A, pa, sb, B, pb, *law_, po, dt, cached.nodes, ch);
+            samplesLast += e.samples, rebuildsLast += e.rebuilds;
+            const ContactGeometry& g = e.geometry;
+            if (!setup) {  // a run's setup recomputes forces: the kept spring is not advanced twice
+                h[0] = ch.shear[0], h[1] = ch.shear[1], h[2] = ch.shear[2], h[3] = ch.sliding ? 1.0 : 0.0;
+                touch[i][jj] = g.touching() ? 1 : 0;
+            }
+            if (!g.touching()) continue;
+            ++contactsLast;
+            const double limit = kMaxOverlap * std::min(sa.boundingRadius(), sb.boundingRadius());
+            if (g.deep || g.depth > limit) {
+                const std::string m = "pair lsgrain: blow-up at step " + std::to_string(update->ntimestep) + " between atoms " +
+                                      std::to_string(tag[a]) + " and " + std::to_string(tag[b]) + ": " +
+                                      (g.deep ? std::string("a node lies deep inside") : num(g.depth) + " m deep") + " (limit " + num(limit) + " m)";
+                error->one(FLERR, m.c_str());
+            }
+            const ContactLoads l = contactLoads(e, A.x, B.x);
+            if (a < nlocal)
+                for (int k = 0; k < 3; k++) f[a][k] += l.force[k], tq[a][k] += l.torqueA[k];
+            if (b < nlocal)
+                for (int k = 0; k < 3; k++) f[b][k] -= l.force[k], tq[b][k] -= l.torqueB[k];
+            if (eflag_global) eng_vdwl += (a < nlocal && b < nlocal ? 1.0 : 0.5) * e.force.energy;
+        }
+    }
+    if (pass_ % 100 == 0)  // forget node lists of pairs no longer in contact range (they are rebuilt on need)
+        for (auto it = cache_.begin(); it != cache_.end();) it = it->second.used + 100 < pass_ ? cache_.erase(it) : std::next(it);
+}
+
+void* PairLsgrain::extract(const char* name, int& dim)
+{
+    dim = 0;
+    return std::strcmp(name, "computeflag") == 0 ? static_cast<void*>(&computeflag) : nullptr;
+}
+
+void PairLsgrain::write_restart(FILE* fp)
+{
+    // The pair_style arguments, so that read_restart rebuilds the same law and shapes.
+    if (comm->me != 0) return;
+    const int n = int(args_.size());
+    std::fwrite(&n, sizeof n, 1, fp);
+    for (const auto& s : args_) {
+        const int len = int(s.size());
+        std::fwrite(&len, sizeof len, 1, fp);
+        std::fwrite(s.data(), 1, s.size(), fp);
+    }
+}
+
+void PairLsgrain::read_restart(FILE* fp, const int, const int)
+{
+    std::vector<std::string> args;
+    int n = 0, ok = 1;
+    if (comm->me == 0) {
+        ok = std::fread(&n, sizeof n, 1, fp) == 1 && n >= 0 && n < 1000;
+        for (int k = 0; ok && k < n; ++k) {
+            int len = 0;
+            ok = std::fread(&len, sizeof len, 1, fp) == 1 && len >= 0 && len < 100000;
+            std::string s(std::size_t(ok ? len : 0), '\0');
+            ok = ok && std::fread(&s[0], 1, s.size(), fp) == s.size();
+            args.push_back(s);
+        }
+    }
+    MPI_Bcast(&ok, 1, MPI_INT, 0, world);
+    if (!ok) error->all(FLERR, "pair lsgrain: the restart file's pair settings are truncated");
+    broadcastStrings(world, args);
+    apply(args);
+    allocate();
+    for (int i = 1; i <= atom->ntypes; i++)
+        for (int j = i; j <= atom->ntypes; j++) setflag[i][j] = 1;
+}
+
+}  // namespace lsgrain
