@@ -125,6 +125,7 @@ if(LSGRAIN_LIGGGHTS_INCLUDE AND LSGRAIN_LIGGGHTS_LIBRARY AND MPI_CXX_FOUND)
     lsgrain/liggghts/collective.cpp
     lsgrain/liggghts/pair_lsgrain.cpp
     lsgrain/liggghts/fix_lsgrain_nve.cpp
+    lsgrain/liggghts/fix_lsgrain_walls.cpp
     lsgrain/liggghts/styles.cpp)
   add_library(lsgrain::liggghts ALIAS lsgrain_liggghts)
   target_link_libraries(lsgrain_liggghts PUBLIC lsgrain MPI::MPI_CXX ${LSGRAIN_LIGGGHTS_LIBRARY})

@@ -3,13 +3,19 @@
 //   test_liggghts pair DIR ASSETS        two bodies in a fixed pose (each on its own rank when
 //                                        there are two): force and torque equal our engine's within
 //                                        1e-12 relative for the node, traction and deepest laws,
-//                                        then 50 steps with damping and friction
+//                                        then 50 steps with damping and friction; a body against a
+//                                        moving plane (fix lsgrain/walls) likewise
 //   test_liggghts packing DIR ASSETS OUT 200 bodies, 500 steps from the same state, same law, dt
 //                                        and integrator: positions and orientations within 1e-9;
 //                                        linear and angular momentum conserved; the state to OUT
 //   test_liggghts agree OUT...           the runs' states agree within 1e-9
 // Prints every measured number; exit 0 = pass.
 #include "liggghts_session.h"
+
+#include "lsgrain/liggghts/fix_lsgrain_walls.h"
+
+#include "lammps.h"
+#include "modify.h"
 
 #include "lsgrain/dem/pair_contact.h"
 #include "lsgrain/dem/shape_library.h"
@@ -169,6 +175,77 @@ void pairTest(const std::string& dir, const std::string& assets)
     }
 }
 
+// --- wall ---------------------------------------------------------------------------------------
+// One body on a plane (fix lsgrain/walls) in a fixed pose, then 50 steps with the plane moving up.
+void wallTest(const std::string& dir, const std::string& assets)
+{
+    const double density = 2700;
+    const int nodes = 2000;
+    auto shapes = makeShapes(dir, assets, density, nodes);
+    const Shape& sa = *shapes[2];
+    const double r = sa.boundingRadius(), margin = sa.voxelSize();
+    std::mt19937 gen(5);
+    Body A;
+    A.shape = 2, A.q = randomRotation(gen), A.v = {0.02, -0.01, -0.03}, A.w = {0.5, -1.0, 0.3};
+    Wall W;
+    W.point = {0.01, -0.02, -0.05}, W.normal = Eigen::Vector3d(0.1, -0.2, 1.0).normalized(), W.velocity = 0.01 * W.normal, W.friction = 0.4;
+    LinearContactLaw probe(LinearLawParams{LinearLawParams::Mode::deepest, 1e6, 1e6, 0, 0, 0, 0, false});
+    double lo = 0, hi = r;  // height of the centroid above the plane: deepest node ~2 % of r
+    for (int it = 0; it < 60; ++it) {
+        const double z = 0.5 * (lo + hi);
+        A.x = W.point + z * W.normal;
+        NodeCache c;
+        ContactHistory h;
+        const auto e = evaluateBodyWall(sa, A, {A.q.toRotationMatrix(), A.x}, W, probe, margin, 0, c, h);
+        (e.geometry.depth > 0.02 * r ? lo : hi) = z;
+    }
+    A.x = W.point + hi * W.normal;
+    const char* names[] = {"node", "traction", "deepest"};
+    for (int mode = 0; mode < 3; ++mode) {
+        LinearLawParams p;
+        p.mode = LinearLawParams::Mode(mode);
+        p.kn = p.ks = mode == 0 ? 2e4 : 4e6;
+        p.knArea = p.ksArea = 4e6 / (M_PI * r * r * 0.02);
+        p.dampingRatio = 0.2;
+        SimulationOptions so;
+        so.localDamping = 0.3, so.nodeMargin = margin, so.initialOverlap = 0.2, so.timeStepFactor = 0.05;
+        Simulation sim(shapes, std::make_shared<LinearContactLaw>(p), so);
+        sim.addBody(A);
+        sim.addWall(W);
+        sim.computeForces();
+        LiggghtsSession lig(0.3, 3, dir + "/log.wall_" + names[mode]);
+        lig.addBodies({A}, shapes);
+        lig.command("neighbor " + std::to_string(0.2 * r) + " bin");
+        lig.command(pairStyle(dir, p, density, nodes, 0.5, margin));
+        lig.command("pair_coeff * *");
+        char c[400];
+        std::snprintf(c, sizeof c, "timestep %.17g", sim.dt());
+        lig.command(c);
+        lig.command("fix integrate all lsgrain/nve local_damping 0.3");
+        std::snprintf(c, sizeof c, "fix walls all lsgrain/walls plane %.17g %.17g %.17g %.17g %.17g %.17g velocity %.17g %.17g %.17g friction 0.4",
+                      W.point[0], W.point[1], W.point[2], W.normal[0], W.normal[1], W.normal[2], W.velocity[0], W.velocity[1], W.velocity[2]);
+        lig.command(c);
+        lig.command("run 0");
+        auto* fix = dynamic_cast<FixLsgrainWalls*>(lig.lammps()->modify->fix[lig.lammps()->modify->find_fix("walls")]);
+        auto st = lig.state();
+        const double fs = sim.force(0).norm();
+        double worst = std::max({relDiff(st[0].force, sim.force(0), fs), relDiff(st[0].torque, sim.torque(0), sim.torque(0).norm()),
+                                 relDiff(fix->walls()[0].force, sim.walls()[0].force, fs)});
+        check(sim.contacts().size() == 1 && sim.contacts()[0].nodes > (mode == 2 ? 0 : 3),
+              std::string(names[mode]) + ": body on a wall, " + std::to_string(sim.contacts()[0].nodes) + " nodes, |F| " + fmt(fs) + " N");
+        check(worst <= 1e-12, std::string(names[mode]) + ": body on a wall, force, torque and wall force, max relative difference " + fmt(worst) + " <= 1e-12");
+        int touching = 0;
+        for (int k = 0; k < 50; ++k) sim.step(), touching += sim.contacts().empty() ? 0 : 1;
+        lig.command("run 50");
+        st = lig.state();
+        const double dx = (st[0].body.x - sim.bodies()[0].x).norm() / r, dq = (st[0].body.q.coeffs() - sim.bodies()[0].q.coeffs()).norm();
+        const double dw = (fix->walls()[0].point - sim.walls()[0].point).norm() / r;
+        check(dx <= 1e-12 && dq <= 1e-12 && dw <= 1e-12, std::string(names[mode]) + ": body on a moving wall after 50 steps |dx|/r " + fmt(dx) +
+                                                             ", |dq| " + fmt(dq) + ", wall |dx|/r " + fmt(dw) + " (<= 1e-12; touching in " +
+                                                             std::to_string(touching) + " of 50 steps)");
+    }
+}
+
 // --- packing ----------------------------------------------------------------------------------
 struct Momenta {
     Eigen::Vector3d P = Eigen::Vector3d::Zero(), L = Eigen::Vector3d::Zero();
@@ -307,7 +384,7 @@ int main(int argc, char** argv)
     const std::string mode = argc > 1 ? argv[1] : "";
     openvdb::initialize();
     try {
-        if (mode == "pair" && argc == 4) pairTest(argv[2], argv[3]);
+        if (mode == "pair" && argc == 4) pairTest(argv[2], argv[3]), wallTest(argv[2], argv[3]);
         else if (mode == "packing" && argc == 5) packingTest(argv[2], argv[3], argv[4]);
         else if (mode == "agree" && argc >= 4) agreeTest(std::vector<std::string>(argv + 2, argv + argc));
         else check(false, "usage: test_liggghts pair DIR ASSETS | packing DIR ASSETS OUT | agree OUT...");

@@ -1,5 +1,6 @@
 #include "lsgrain/liggghts/styles.h"
 #include "lsgrain/liggghts/fix_lsgrain_nve.h"
+#include "lsgrain/liggghts/fix_lsgrain_walls.h"
 #include "lsgrain/liggghts/pair_lsgrain.h"
 
 #include "atom.h"
@@ -55,6 +56,7 @@ public:
 Pair* createPair(LAMMPS* l) { return new PairLsgrain(l); }
 Fix* createHistory(LAMMPS* l, int n, char** a) { return new FixLsgrainHistory(l, n, a); }
 Fix* createNve(LAMMPS* l, int n, char** a) { return new FixLsgrainNve(l, n, a); }
+Fix* createWalls(LAMMPS* l, int n, char** a) { return new FixLsgrainWalls(l, n, a); }
 
 }  // namespace
 
@@ -64,6 +66,7 @@ void registerLiggghtsStyles(LAMMPS* lmp)
     FixMap* fixes = lmp->modify->*fixMapMember(FixMapTag());
     (*fixes)["contacthistory"] = &createHistory;
     (*fixes)["lsgrain/nve"] = &createNve;
+    (*fixes)["lsgrain/walls"] = &createWalls;
 }
 
 }  // namespace lsgrain
