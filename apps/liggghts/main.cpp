@@ -1,10 +1,20 @@
-// lsgrain-liggghts: LIGGGHTS 3.8 with lsgrain's styles registered (issue 16). It behaves as the
-// `liggghts` executable does (LIGGGHTS-PUBLIC 3.8.0 src/main.cpp: the same arguments -in, -var,
-// -log, -echo, ..., the same SIGINT/SIGTERM and SIGUSR1 handlers: USR1 writes a restart), and
-// adds pair_style lsgrain and fix lsgrain/nve (lib/lsgrain/liggghts/styles.h). One thread per
-// rank for lsgrain's TBB code unless LSGRAIN_THREADS says otherwise (MPI ranks fill the cores).
-//   mpirun -np N lsgrain-liggghts -in in.lsgrain
+// lsgrain-liggghts: LIGGGHTS 3.8 with lsgrain's styles registered (issue 16).
+//   mpirun -np N lsgrain-liggghts -in in.script ...     as the `liggghts` executable (LIGGGHTS-PUBLIC
+//       3.8.0 src/main.cpp): the same arguments (-in, -var, -log, -echo, ...) and signal handlers
+//       (SIGINT/SIGTERM end the run, SIGUSR1 writes a restart), plus pair_style lsgrain, fix
+//       lsgrain/nve and fix lsgrain/walls (lib/lsgrain/liggghts/styles.h);
+//   mpirun -np N lsgrain-liggghts triaxial CONFIG --out DIR [--resume]
+//       lsgrain's triaxial test (docs/triaxial.md) with LIGGGHTS stepping the bodies over the N
+//       ranks (lib/lsgrain/liggghts/liggghts_engine.h): the same outputs as `lsgrain triaxial`;
+//       Ctrl-C writes a checkpoint (checkpoint.bin and liggghts/restart_STEP.bin), --resume goes on.
+// One thread per rank for lsgrain's TBB code unless LSGRAIN_THREADS says otherwise.
+#include "lsgrain/liggghts/collective.h"
+#include "lsgrain/liggghts/liggghts_engine.h"
 #include "lsgrain/liggghts/styles.h"
+
+#include "lsgrain/error.h"
+#include "lsgrain/triaxial/triaxial_config.h"
+#include "lsgrain/triaxial/triaxial_run.h"
 
 #include "input.h"
 #include "lammps.h"
@@ -12,13 +22,110 @@
 
 #include <mpi.h>
 #include <tbb/global_control.h>
+#include <unistd.h>
 
+#include <atomic>
+#include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+namespace {
+
+volatile std::sig_atomic_t gStop = 0;
+void onStop(int) { gStop = 1; }
+
+int runTriaxial(int argc, char** argv, int rank)
+{
+    std::string config, out, error;
+    bool resume = false;
+    for (int k = 2; k < argc; ++k) {
+        const std::string a = argv[k];
+        if ((a == "--out" || a == "-o") && k + 1 < argc) out = argv[++k];
+        else if (a == "--resume") resume = true;
+        else if (config.empty() && a[0] != '-') config = a;
+        else error = "unknown argument '" + a + "'";
+    }
+    if (error.empty() && (config.empty() || out.empty())) error = "usage: lsgrain-liggghts triaxial CONFIG --out DIR [--resume]";
+    lsgrain::TriaxialConfig c;
+    if (error.empty())  // every rank reads the config; the lowest failing rank's message is printed once
+        error = lsgrain::firstFailure(MPI_COMM_WORLD, [&] {
+            c = lsgrain::readTriaxialConfig(config);
+            if (!resume && std::filesystem::exists(out + "/checkpoint.bin"))
+                throw lsgrain::Error(out + ": holds a run already (use --resume, or another folder)");
+        });
+    if (!error.empty()) {
+        if (rank == 0) std::fprintf(stderr, "lsgrain-liggghts: error: %s\n", error.c_str());
+        return 1;
+    }
+    // Ctrl-C: the leader checkpoints and ends the followers; they ignore the signal themselves.
+    std::signal(SIGINT, rank == 0 ? onStop : SIG_IGN);
+    std::signal(SIGTERM, rank == 0 ? onStop : SIG_IGN);
+    lsgrain::LiggghtsEngineOptions o;
+    o.law = c.law, o.density = c.density * c.densityScaling, o.localDamping = c.localDamping, o.nodes = c.nodes;
+    auto engine = std::make_shared<lsgrain::LiggghtsEngine>(MPI_COMM_WORLD, o);
+    if (rank != 0) {
+        engine->serve();
+        return 0;
+    }
+    try {
+        lsgrain::Callbacks cb;
+        cb.stop = [] { return gStop != 0; };
+        cb.warn = [](const std::string& w) { std::fprintf(stderr, "lsgrain-liggghts: warning: %s\n", w.c_str()); };
+        if (isatty(2)) {
+            auto last = std::make_shared<std::chrono::steady_clock::time_point>();
+            cb.progress = [last](const lsgrain::Progress& p) {
+                const auto now = std::chrono::steady_clock::now();
+                if (now - *last < std::chrono::seconds(2)) return;
+                *last = now;
+                std::fprintf(stderr, "\rtriaxial: %s\033[K", p.text.c_str());
+            };
+        }
+        lsgrain::TriaxialSetup setup;
+        setup.engine = engine;
+        lsgrain::TriaxialRun run(c, out, resume, cb, setup);
+        const auto t0 = std::chrono::steady_clock::now();
+        const long s0 = run.status().steps;
+        run.run(cb);
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const lsgrain::TriaxialResult r = run.result();
+        int ranks = 1;
+        MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+        if (isatty(2)) std::fprintf(stderr, "\n");
+        std::printf("triaxial (LIGGGHTS, %d ranks): e0 %.4f, phi_peak %.2f deg, done at step %ld (%ld steps in %.1f s: %.0f particle-steps/s with %zu particles); "
+                    "%s/summary.json\n",
+                    ranks, r.e0, r.phiPeakDeg, run.status().steps, run.status().steps - s0, wall,
+                    wall > 0 ? double(run.simulation().bodies().size()) * double(run.status().steps - s0) / wall : 0.0,
+                    run.simulation().bodies().size(), out.c_str());
+        return 0;
+    } catch (const lsgrain::Interrupted& e) {
+        std::fprintf(stderr, "\nlsgrain-liggghts: interrupted: %s\n", e.what());
+        return 130;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "lsgrain-liggghts: error: %s\n", e.what());
+        return 1;
+    }
+}
+
+}  // namespace
 
 int main(int argc, char** argv)
 {
+    const char* env = std::getenv("LSGRAIN_THREADS");
+    const int threads = env && std::atoi(env) > 0 ? std::atoi(env) : 1;
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+    if (argc > 1 && std::strcmp(argv[1], "triaxial") == 0) {
+        MPI_Init(&argc, &argv);
+        int rank = 0;
+        MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+        const int rc = runTriaxial(argc, argv, rank);
+        MPI_Finalize();
+        return rc;
+    }
     struct sigaction ia, ua;
     std::memset(&ia, 0, sizeof ia);
     std::memset(&ua, 0, sizeof ua);
@@ -27,9 +134,6 @@ int main(int argc, char** argv)
     sigaction(SIGTERM, &ia, nullptr);
     ua.sa_handler = LAMMPS_NS::SignalHandler::usr1_handler;
     sigaction(SIGUSR1, &ua, nullptr);
-    const char* env = std::getenv("LSGRAIN_THREADS");
-    const int threads = env && std::atoi(env) > 0 ? std::atoi(env) : 1;
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
     MPI_Init(&argc, &argv);
     auto* lmp = new LAMMPS_NS::LAMMPS(argc, argv, MPI_COMM_WORLD);
     lsgrain::registerLiggghtsStyles(lmp);

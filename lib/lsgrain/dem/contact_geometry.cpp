@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace lsgrain {
 namespace {
@@ -19,6 +20,39 @@ void addNode(NodeSums& out, double w, double d, const Eigen::Vector3d& n, const 
     ++out.count;
 }
 
+// The penetrating nodes of one query, added to the sums in node order: which nodes a node list
+// holds, and in what order, depends on when it was built; the penetrating ones do not. So a
+// contact's sums are a function of the poses alone, bit for bit (issue 16: both hosts agree).
+class Penetrating {
+public:
+    void add(std::uint32_t index, double w, double d, const Eigen::Vector3d& n, const Eigen::Vector3d& p)
+    {
+        if (size_ < kFixed) fixed_[size_++] = {index, w, d, n, p};
+        else {
+            if (more_.empty()) more_.assign(fixed_, fixed_ + kFixed);
+            more_.push_back({index, w, d, n, p});
+            ++size_;
+        }
+    }
+    void addTo(NodeSums& out, const Eigen::Vector3d& c)
+    {
+        Item* items = more_.empty() ? fixed_ : more_.data();
+        std::sort(items, items + size_, [](const Item& x, const Item& y) { return x.index < y.index; });
+        for (std::size_t k = 0; k < size_; ++k) addNode(out, items[k].w, items[k].d, items[k].n, items[k].p, c);
+    }
+
+private:
+    struct Item {
+        std::uint32_t index;
+        double w, d;
+        Eigen::Vector3d n, p;
+    };
+    static constexpr std::size_t kFixed = 64;
+    Item fixed_[kFixed];
+    std::vector<Item> more_;
+    std::size_t size_ = 0;
+};
+
 }  // namespace
 
 long nodesInShape(const Shape& a, const Pose& pa, const Shape& b, const Pose& pb, ShapeAccessor& accB, const NodeList& list,
@@ -31,6 +65,7 @@ long nodesInShape(const Shape& a, const Pose& pa, const Shape& b, const Pose& pb
     double phi;
     Eigen::Vector3d g;
     long samples = 0;
+    Penetrating in;
     for (const NearNode& nn : list) {
         if (nn.gap >= moved) break;
         const SurfaceNode& node = nodes[nn.index];
@@ -43,8 +78,9 @@ long nodesInShape(const Shape& a, const Pose& pa, const Shape& b, const Pose& pb
         const Eigen::Vector3d n = N * g;
         const double gn = n.norm();
         if (!(gn > 0)) continue;
-        addNode(out, weight == NodeWeight::area ? node.area : 1.0, -phi, n / gn, pa.x + pa.R * node.x, c);
+        in.add(nn.index, weight == NodeWeight::area ? node.area : 1.0, -phi, n / gn, pa.x + pa.R * node.x);
     }
+    in.addTo(out, c);
     return samples;
 }
 
@@ -53,14 +89,16 @@ long nodesInPlane(const Shape& a, const Pose& pa, const Eigen::Vector3d& q, cons
 {
     const auto& nodes = a.nodes();
     long samples = 0;
+    Penetrating in;
     for (const NearNode& nn : list) {
         if (nn.gap >= moved) break;
         const Eigen::Vector3d p = pa.x + pa.R * nodes[nn.index].x;
         const double h = n.dot(p - q);
         ++samples;
         if (h >= 0) continue;
-        addNode(out, weight == NodeWeight::area ? nodes[nn.index].area : 1.0, -h, n, p, c);
+        in.add(nn.index, weight == NodeWeight::area ? nodes[nn.index].area : 1.0, -h, n, p);
     }
+    in.addTo(out, c);
     return samples;
 }
 

@@ -240,6 +240,27 @@ void Simulation::run(long n)
     for (long k = 0; k < n; ++k) step();
 }
 
+void Simulation::adoptState(const std::vector<Body>& bodies, const std::vector<Wall>& walls, std::vector<ContactRecord> contacts, long steps,
+                            double time, double elasticEnergy)
+{
+    if (bodies.size() != bodies_.size() || walls.size() != walls_.size())
+        throw Error("simulation: adopted state has " + std::to_string(bodies.size()) + " bodies and " + std::to_string(walls.size()) +
+                    " walls, this simulation " + std::to_string(bodies_.size()) + " and " + std::to_string(walls_.size()));
+    for (std::size_t i = 0; i < bodies.size(); ++i)
+        if (bodies[i].shape != bodies_[i].shape) throw Error("simulation: adopted body " + std::to_string(i) + " has another shape");
+    bodies_ = bodies, walls_ = walls, records_ = std::move(contacts);
+    steps_ = steps, time_ = time, elastic_ = elasticEnergy;
+    contacts_.clear();
+    F_.assign(bodies_.size(), Eigen::Vector3d::Zero());
+    T_.assign(bodies_.size(), Eigen::Vector3d::Zero());
+    for (const ContactRecord& r : records_) {
+        const Eigen::Vector3d f = r.fn + r.ft;
+        F_[std::size_t(r.a)] += f;
+        if (!r.withWall()) F_[std::size_t(r.b)] -= f;
+    }
+    forcesValid_ = false;
+}
+
 double Simulation::kineticEnergy() const
 {
     double e = 0;

@@ -57,6 +57,7 @@ public:
     void run(long steps);
 
     double dt() const { return dt_; }
+    double nodeMargin() const { return margin_; }  ///< m, the node lists' margin (set with dt at the start)
     double time() const { return time_; }
     long steps() const { return steps_; }
     const std::vector<std::shared_ptr<const Shape>>& shapes() const { return shapes_; }
@@ -81,6 +82,14 @@ public:
     /// Coulomb mu between bodies from now on (e.g. 0 during compression, 0.5 in shear).
     void setFriction(double mu);
     double friction() const { return o_.friction; }
+
+    /// The state another engine computed (e.g. LIGGGHTS, triaxial/triaxial_engine.h): bodies (the
+    /// same count and shapes), walls with their forces, the touching contacts, the clock and the
+    /// elastic energy. This Simulation then mirrors it for what reads state (recorders, stresses,
+    /// snapshots); its own contact list is cleared. Throws lsgrain::Error for a body count,
+    /// shape or wall count that differs.
+    void adoptState(const std::vector<Body>& bodies, const std::vector<Wall>& walls, std::vector<ContactRecord> contacts, long steps,
+                    double time, double elasticEnergy);
 
     /// The whole dynamic state (bodies, walls, contact histories and node lists, forces, broad
     /// phase, clock): a Simulation built with the same shapes, law and options that load()s it

@@ -9,10 +9,12 @@
 #include "atom_vec_ellipsoid.h"
 #include "error.h"
 #include "force.h"
+#include "memory.h"
 #include "update.h"
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 
 using namespace LAMMPS_NS;
@@ -39,6 +41,68 @@ FixLsgrainNve::FixLsgrainNve(LAMMPS* l, int narg, char** arg) : Fix(l, narg, arg
         }
     }
     time_integrate = 1;
+    restart_peratom = 1;
+    grow_arrays(atom->nmax);
+    atom->add_callback(0);
+    atom->add_callback(1);
+    for (int i = 0; i < atom->nlocal; ++i) set_arrays(i);
+}
+
+FixLsgrainNve::~FixLsgrainNve()
+{
+    atom->delete_callback(id, 0);
+    atom->delete_callback(id, 1);
+    memory->destroy(last_);
+}
+
+void FixLsgrainNve::setup(int)
+{
+    pair_->sumLoads();
+    if (!keepForces) return;
+    for (int i = 0; i < atom->nlocal; ++i)
+        for (int k = 0; k < 3; ++k) atom->f[i][k] = last_[i][k], atom->torque[i][k] = last_[i][3 + k];
+}
+
+void FixLsgrainNve::grow_arrays(int nmax)
+{
+    memory->grow(last_, nmax, 6, "lsgrain/nve:last");
+}
+
+void FixLsgrainNve::copy_arrays(int i, int j, int)
+{
+    std::memcpy(last_[j], last_[i], 6 * sizeof(double));
+}
+
+void FixLsgrainNve::set_arrays(int i)
+{
+    std::memset(last_[i], 0, 6 * sizeof(double));
+}
+
+int FixLsgrainNve::pack_exchange(int i, double* buf)
+{
+    std::memcpy(buf, last_[i], 6 * sizeof(double));
+    return 6;
+}
+
+int FixLsgrainNve::unpack_exchange(int nlocal, double* buf)
+{
+    std::memcpy(last_[nlocal], buf, 6 * sizeof(double));
+    return 6;
+}
+
+int FixLsgrainNve::pack_restart(int i, double* buf)
+{
+    buf[0] = 7;
+    std::memcpy(buf + 1, last_[i], 6 * sizeof(double));
+    return 7;
+}
+
+void FixLsgrainNve::unpack_restart(int nlocal, int nth)
+{
+    double** extra = atom->extra;
+    int m = 0;
+    for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+    std::memcpy(last_[nlocal], &extra[nlocal][m + 1], 6 * sizeof(double));
 }
 
 int FixLsgrainNve::setmask()
@@ -60,6 +124,7 @@ void FixLsgrainNve::init()
         }
     });
     if (!failure.empty()) error->all(FLERR, failure.c_str());
+    pair_->deferSums = true;  // the loads are added up here, in our engine's order (pair_lsgrain.h)
 }
 
 void FixLsgrainNve::integrate(bool first)
@@ -68,6 +133,8 @@ void FixLsgrainNve::integrate(bool first)
     const double dt = update->dt, h = 0.5 * dt;
     for (int i = 0; i < atom->nlocal; i++) {
         if (!(atom->mask[i] & groupbit)) continue;
+        if (!first)
+            for (int k = 0; k < 3; ++k) last_[i][k] = atom->f[i][k], last_[i][3 + k] = atom->torque[i][k];
         Body b = pair_->body(i);
         const Shape& s = pair_->shapeOfType(atom->type[i]);
         const Eigen::Vector3d& I = s.principalInertia();
@@ -103,6 +170,7 @@ void FixLsgrainNve::initial_integrate(int)
 
 void FixLsgrainNve::final_integrate()
 {
+    pair_->sumLoads();
     integrate(false);
 }
 

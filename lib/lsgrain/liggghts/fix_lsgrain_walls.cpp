@@ -12,6 +12,7 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -24,6 +25,7 @@ namespace lsgrain {
 namespace {
 
 constexpr int kHistory = 4;  // shear x y z (N, on the body), sliding
+constexpr std::size_t kEntry = 6;  // a wall contact for the sums: tag, wall, force x y z, stiffness
 
 double number(LAMMPS_NS::Error* error, const char* s, const char* what)
 {
@@ -99,7 +101,7 @@ FixLsgrainWalls::~FixLsgrainWalls()
 
 int FixLsgrainWalls::setmask()
 {
-    return INITIAL_INTEGRATE | POST_FORCE;
+    return INITIAL_INTEGRATE | PRE_FORCE | POST_FORCE;
 }
 
 void FixLsgrainWalls::init()
@@ -108,9 +110,10 @@ void FixLsgrainWalls::init()
     if (!pair_) error->all(FLERR, "fix lsgrain/walls needs pair_style lsgrain (its law and shapes)");
 }
 
-void FixLsgrainWalls::setup(int)
+void FixLsgrainWalls::setup_pre_force(int)
 {
-    contacts(true);
+    // Before the pair's setup forces, not after: fix lsgrain/nve's setup adds every queued load.
+    if (!skipSetup) contacts(true);
 }
 
 void FixLsgrainWalls::initial_integrate(int)
@@ -118,6 +121,11 @@ void FixLsgrainWalls::initial_integrate(int)
     // Simulation::step and TriaxialRun: the servo sets the velocity from the last step's forces,
     // then the wall moves by velocity x dt.
     const double dt = update->dt;
+    if (boxAreas_ && walls_.size() == 6) {
+        const auto& w = walls_;
+        const Eigen::Vector3d L(w[1].point.x() - w[0].point.x(), w[3].point.y() - w[2].point.y(), w[5].point.z() - w[4].point.z());
+        for (int k = 0; k < 6; ++k) walls_[std::size_t(k)].area = L[(k / 2 + 1) % 3] * L[(k / 2 + 2) % 3];
+    }
     for (std::size_t w = 0; w < walls_.size(); ++w) {
         if (control_[w].servo) control_[w].law.control(walls_[w], dt);
         walls_[w].point += walls_[w].velocity * dt;
@@ -133,8 +141,10 @@ void FixLsgrainWalls::contacts(bool setup)
 {
     const double dt = setup ? 0.0 : update->dt;
     const int nw = int(walls_.size());
-    std::vector<double> local(std::size_t(5 * nw), 0.0), global(local.size(), 0.0);  // force x y z, contacts, stiffness
+    std::vector<double> local;  // per wall contact: tag, wall, force on the body x y z, stiffness
     ++pass_;
+    records.clear();
+    elasticEnergy = 0;
     for (int i = 0; i < atom->nlocal; ++i) {
         if (!(atom->mask[i] & groupbit)) continue;
         const Body A = pair_->body(i);
@@ -161,18 +171,58 @@ void FixLsgrainWalls::contacts(bool setup)
                 error->one(FLERR, m.c_str());
             }
             const ContactLoads l = contactLoads(e, A.x, A.x);
-            for (int k = 0; k < 3; ++k) atom->f[i][k] += l.force[k], atom->torque[i][k] += l.torqueA[k], local[std::size_t(5 * w + k)] -= l.force[k];
-            local[std::size_t(5 * w + 3)] += 1;
-            local[std::size_t(5 * w + 4)] += e.force.stiffness;
+            if (pair_->deferSums) pair_->addLoad(i, PairLsgrain::wallKey(atom->tag[i], w), l.force, l.torqueA);
+            else
+                for (int k = 0; k < 3; ++k) atom->f[i][k] += l.force[k], atom->torque[i][k] += l.torqueA[k];
+            local.insert(local.end(), {double(atom->tag[i]), double(w), l.force[0], l.force[1], l.force[2], e.force.stiffness});
+            const double sNorm = g.S.norm(), fnNorm = e.force.normal.norm();
+            records.push_back({atom->tag[i] - 1, wallSide(w), g.point,
+                               sNorm > 0 ? Eigen::Vector3d(g.S / sNorm) : fnNorm > 0 ? Eigen::Vector3d(e.force.normal / fnNorm) : Eigen::Vector3d::UnitZ(),
+                               e.force.normal, e.force.tangential, g.depth, g.count, g.countFirst, ch.sliding});
+            elasticEnergy += e.force.energy;
         }
     }
-    MPI_Allreduce(local.data(), global.data(), int(local.size()), MPI_DOUBLE, MPI_SUM, world);
-    for (int w = 0; w < nw; ++w) {
-        Wall& wall = walls_[std::size_t(w)];
-        wall.force = Eigen::Vector3d(global[std::size_t(5 * w)], global[std::size_t(5 * w + 1)], global[std::size_t(5 * w + 2)]);
-        wall.contacts = int(global[std::size_t(5 * w + 3)]);
-        wall.stiffness = global[std::size_t(5 * w + 4)];
+    // Every rank gets every wall contact and sums them in tag order, as Simulation::forces does in
+    // its sorted contact list: the same wall forces, bit for bit, whatever the ranks.
+    std::vector<double> all = allGather(local);
+    const std::size_t count = all.size() / kEntry;
+    std::vector<std::size_t> order(count);
+    for (std::size_t k = 0; k < count; ++k) order[k] = k;
+    std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return all[kEntry * x] < all[kEntry * y]; });
+    for (Wall& w : walls_) w.force.setZero(), w.contacts = 0, w.stiffness = 0;
+    for (std::size_t k : order) {
+        const double* e = &all[kEntry * k];
+        Wall& w = walls_[std::size_t(e[1])];
+        w.force -= Eigen::Vector3d(e[2], e[3], e[4]);
+        ++w.contacts;
+        w.stiffness += e[5];
     }
+}
+
+std::vector<double> FixLsgrainWalls::allGather(const std::vector<double>& local) const
+{
+    int size = 1;
+    MPI_Comm_size(world, &size);
+    const int n = int(local.size());
+    std::vector<int> counts(static_cast<std::size_t>(size)), offsets(static_cast<std::size_t>(size));
+    MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+    int total = 0;
+    for (int r = 0; r < size; ++r) offsets[std::size_t(r)] = total, total += counts[std::size_t(r)];
+    std::vector<double> all(static_cast<std::size_t>(total));
+    MPI_Allgatherv(local.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, world);
+    return all;
+}
+
+void FixLsgrainWalls::setServo(int w, const ServoWall& servo)
+{
+    control_[std::size_t(w)].servo = true;
+    control_[std::size_t(w)].law = servo;
+}
+
+void FixLsgrainWalls::setVelocity(int w, const Eigen::Vector3d& v)
+{
+    control_[std::size_t(w)].servo = false;
+    walls_[std::size_t(w)].velocity = v;
 }
 
 double FixLsgrainWalls::compute_vector(int n)
@@ -193,6 +243,7 @@ void FixLsgrainWalls::write_restart(FILE* fp)
         for (int k = 0; k < 3; ++k) d.push_back(w.point[k]);
     for (const Wall& w : walls_)
         for (int k = 0; k < 3; ++k) d.push_back(w.velocity[k]);
+    for (const Wall& w : walls_) d.insert(d.end(), {w.force[0], w.force[1], w.force[2], double(w.contacts), w.stiffness});
     const int size = int(d.size() * sizeof(double));
     std::fwrite(&size, sizeof(int), 1, fp);
     std::fwrite(d.data(), sizeof(double), d.size(), fp);
@@ -204,6 +255,10 @@ void FixLsgrainWalls::restart(char* buf)
     const std::size_t n = walls_.size();
     for (std::size_t w = 0; w < n; ++w)
         for (int k = 0; k < 3; ++k) walls_[w].point[k] = d[3 * w + std::size_t(k)], walls_[w].velocity[k] = d[3 * (n + w) + std::size_t(k)];
+    for (std::size_t w = 0; w < n; ++w) {
+        const double* f = d + 6 * n + 5 * w;
+        walls_[w].force = Eigen::Vector3d(f[0], f[1], f[2]), walls_[w].contacts = int(f[3]), walls_[w].stiffness = f[4];
+    }
 }
 
 void FixLsgrainWalls::grow_arrays(int nmax)

@@ -255,8 +255,9 @@ void PairLsgrain::compute(int eflag, int vflag)
     if (eflag || vflag) ev_setup(eflag, vflag);
     else evflag = 0;
     computeflag = 1;
-    ++pass_;
     const bool setup = update->setupflag;
+    if (setup && skipSetup) return;
+    ++pass_;
     const double dt = setup ? 0.0 : update->dt;  // Simulation::computeForces: dt = 0 before the first step
     const int nlocal = atom->nlocal;
     int* tag = atom->tag;
@@ -265,6 +266,8 @@ void PairLsgrain::compute(int eflag, int vflag)
     double** hist = list->listgranhistory->firstdouble;
     const PairContactOptions po{margin_, s_.bothDirections, s_.friction};
     contactsLast = samplesLast = rebuildsLast = 0;
+    records.clear();
+    elasticEnergy = 0;
     for (int ii = 0; ii < list->inum; ii++) {
         const int i = list->ilist[ii];
         const int* jl = list->firstneigh[i];
@@ -303,15 +306,58 @@ void PairLsgrain::compute(int eflag, int vflag)
                 error->one(FLERR, m.c_str());
             }
             const ContactLoads l = contactLoads(e, A.x, B.x);
-            if (a < nlocal)
-                for (int k = 0; k < 3; k++) f[a][k] += l.force[k], tq[a][k] += l.torqueA[k];
-            if (b < nlocal)
-                for (int k = 0; k < 3; k++) f[b][k] -= l.force[k], tq[b][k] -= l.torqueB[k];
+            if (deferSums) {
+                if (a < nlocal) addLoad(a, loadKey(tag[a], tag[b]), l.force, l.torqueA);
+                if (b < nlocal) addLoad(b, loadKey(tag[b], tag[a]), -l.force, -l.torqueB);
+            } else {
+                if (a < nlocal)
+                    for (int k = 0; k < 3; k++) f[a][k] += l.force[k], tq[a][k] += l.torqueA[k];
+                if (b < nlocal)
+                    for (int k = 0; k < 3; k++) f[b][k] -= l.force[k], tq[b][k] -= l.torqueB[k];
+            }
             if (eflag_global) eng_vdwl += (a < nlocal && b < nlocal ? 1.0 : 0.5) * e.force.energy;
+            if (a < nlocal) {  // as Simulation::forces records it
+                const double sNorm = g.S.norm(), fnNorm = e.force.normal.norm();
+                records.push_back({tag[a] - 1, tag[b] - 1, g.point,
+                                   sNorm > 0 ? Eigen::Vector3d(g.S / sNorm) : fnNorm > 0 ? Eigen::Vector3d(e.force.normal / fnNorm) : Eigen::Vector3d::UnitZ(),
+                                   e.force.normal, e.force.tangential, g.depth, g.count, g.countFirst, ch.sliding});
+                elasticEnergy += e.force.energy;
+            }
         }
     }
     if (pass_ % 100 == 0)  // forget node lists of pairs no longer in contact range (they are rebuilt on need)
         for (auto it = cache_.begin(); it != cache_.end();) it = it->second.used + 100 < pass_ ? cache_.erase(it) : std::next(it);
+}
+
+void PairLsgrain::addLoad(int atom, long key, const Eigen::Vector3d& f, const Eigen::Vector3d& t)
+{
+    loads_.push_back({atom, key, {f[0], f[1], f[2]}, {t[0], t[1], t[2]}});
+}
+
+void PairLsgrain::sumLoads()
+{
+    std::sort(loads_.begin(), loads_.end(), [](const Load& x, const Load& y) { return x.atom != y.atom ? x.atom < y.atom : x.key < y.key; });
+    for (std::size_t k = 0; k < loads_.size();) {
+        const int i = loads_[k].atom;
+        Eigen::Vector3d F = Eigen::Vector3d::Zero(), T = Eigen::Vector3d::Zero();  // Simulation::forces: from zero, then the rest
+        for (; k < loads_.size() && loads_[k].atom == i; ++k)
+            F += Eigen::Vector3d(loads_[k].f[0], loads_[k].f[1], loads_[k].f[2]), T += Eigen::Vector3d(loads_[k].t[0], loads_[k].t[1], loads_[k].t[2]);
+        for (int d = 0; d < 3; ++d) atom->f[i][d] = F[d] + atom->f[i][d], atom->torque[i][d] = T[d] + atom->torque[i][d];
+    }
+    loads_.clear();
+}
+
+void PairLsgrain::setFriction(double mu)
+{
+    s_.friction = mu;
+    char b[40];
+    std::snprintf(b, sizeof b, "%.17g", mu);
+    for (std::size_t k = 0; k + 1 < args_.size(); k += 2)
+        if (args_[k] == "friction") {
+            args_[k + 1] = b;
+            return;
+        }
+    args_.push_back("friction"), args_.push_back(b);
 }
 
 void* PairLsgrain::extract(const char* name, int& dim)

@@ -15,6 +15,7 @@
 // the same library changes the law (e.g. friction 0 -> 0.5 between stages) and keeps both.
 #pragma once
 #include "lsgrain/dem/contact_law.h"
+#include "lsgrain/dem/contact_record.h"
 #include "lsgrain/dem/pair_contact.h"
 #include "lsgrain/dem/shape.h"
 
@@ -67,8 +68,34 @@ public:
     /// The body of local or ghost atom i (state from the atom arrays).
     Body body(int i) const;
 
+    /// Coulomb mu between bodies from now on (kept in restart files).
+    void setFriction(double mu);
+
+    /// A run's setup computes nothing (fix lsgrain/nve's keepForces puts the last step's back).
+    bool skipSetup = false;
+
+    /// One contact's force and torque on a local atom. With deferSums (fix lsgrain/nve sets it),
+    /// the pair and fix lsgrain/walls queue them and fix lsgrain/nve adds them up in our engine's
+    /// order (Simulation::forces: the sorted contact list): partners of lower tag ascending, then
+    /// walls 5 to 0, then higher tags. Every rank then sums the same numbers in the same order:
+    /// the trajectory is bit-identical whatever the number of ranks, and equals our engine's.
+    struct Load {
+        int atom;
+        long key;  ///< order among the atom's contacts: loadKey()
+        double f[3], t[3];
+    };
+    static long loadKey(int ownTag, int partnerTag) { return 16L * partnerTag; }
+    static long wallKey(int ownTag, int wall) { return 16L * ownTag + 1 + (5 - wall); }
+    void addLoad(int atom, long key, const Eigen::Vector3d& f, const Eigen::Vector3d& t);
+    /// Adds the queued loads to f and torque (in the order above) and empties the queue.
+    void sumLoads();
+    bool deferSums = false;
     int computeflag = 0;  ///< read by the contact-history fix, as PairGran's
     long contactsLast = 0, samplesLast = 0, rebuildsLast = 0;  ///< last compute: touching pairs, node samples, list rebuilds
+    /// Last compute's touching contacts whose first body (the lower tag) is local: body k is
+    /// tag k + 1; and their elastic energy (J).
+    std::vector<ContactRecord> records;
+    double elasticEnergy = 0;
 
 private:
     struct CachedNodes {
@@ -85,6 +112,7 @@ private:
     std::shared_ptr<const ContactLaw> law_;
     double margin_ = 0, maxRadius_ = 0;
     std::unordered_map<std::uint64_t, CachedNodes> cache_;
+    std::vector<Load> loads_;
     long pass_ = 0;
 };
 

@@ -109,8 +109,10 @@ void TriaxialRun::Impl::build(bool resume)
         if (resume) {
             vtk->restore(std::move(times));
             trimRunAfterCheckpoint(dir, sim->steps());
+            if (setup.engine) setup.engine->resume(*sim, dir), setup.engine->control(wallControl());
             return;
         }
+        if (setup.engine) setup.engine->start(*sim, dir), setup.engine->control(wallControl());
         writeText(dir + "/timeseries.csv", kTimeseriesHeader);
         writeText(dir + "/micro.csv", microCsvHeader());
         snapshot();
@@ -145,6 +147,7 @@ void TriaxialRun::Impl::startShear()
     st.H0 = L.z(), st.V0 = L.prod(), st.stage = 1, st.shearStart = sim->steps();
     sim->setFriction(c.friction);
     for (int k = 0; k < 6; ++k) sim->wall(k).friction = c.wallFriction;
+    if (setup.engine) setup.engine->control(wallControl());
     snapshot();
     writeSummary();
     const double I = inertialNumber(c.confining);
@@ -185,9 +188,22 @@ void TriaxialRun::run(const Callbacks& callbacks)
     }
 }
 
+TriaxialWallControl TriaxialRun::Impl::wallControl() const
+{
+    TriaxialWallControl w;
+    w.stage = st.stage, w.servo = servo;
+    w.topSpeed = c.strainRate * st.H0;
+    w.friction = st.stage == 0 ? 0.0 : c.friction, w.wallFriction = st.stage == 0 ? 0.0 : c.wallFriction;
+    return w;
+}
+
 void TriaxialRun::runSteps()
 {
     Impl& m = *m_;
+    if (m.setup.engine) {
+        runEngineSteps();
+        return;
+    }
     const auto t0 = std::chrono::steady_clock::now();
     const long s0 = m.sim->steps();
     while (m.st.stage < 2) {
@@ -231,6 +247,63 @@ void TriaxialRun::runSteps()
             m.status.axialStrain = eps1;
             m.status.remainingSeconds = m.st.stage == 1 && m.status.stepsPerSecond > 0
                                             ? (m.c.axialStrain - eps1) / (m.c.strainRate * dt) / m.status.stepsPerSecond
+                                            : -1;
+            m.cb.report(progressOf(m.status, m.c));
+        }
+    }
+    m.status.stage = 2;
+    m.writeSummary();
+}
+
+void TriaxialRun::runEngineSteps()
+{
+    // The loop above in chunks between the steps where it looks at the state: every 100 steps
+    // (the compression criterion, progress), rows, snapshots, checkpoints and the shear's end.
+    Impl& m = *m_;
+    TriaxialEngine& engine = *m.setup.engine;
+    const auto t0 = std::chrono::steady_clock::now();
+    const long s0 = m.sim->steps();
+    auto due = [](long n, long every) { return every > 0 && n % every == 0; };
+    while (m.st.stage < 2) {
+        if (m.cb.stopping()) {
+            m.checkpoint();
+            throw Interrupted("interrupted at step " + std::to_string(m.sim->steps()) + ": checkpoint written in " + m.dir +
+                              ", resume continues it");
+        }
+        Simulation& sim = *m.sim;
+        const long n0 = sim.steps();
+        long chunk = 100 - n0 % 100;
+        for (long every : {m.c.outputEvery, m.c.vtkEvery, m.c.contactsEvery, m.c.checkpointEvery})
+            if (every > 0) chunk = std::min(chunk, every - n0 % every);
+        if (m.st.stage == 1) {  // the top wall moves at a constant speed: steps to the final strain
+            const double left = m.c.axialStrain * m.st.H0 - (m.st.H0 - m.box().z());
+            chunk = std::max(1L, std::min(chunk, long(std::ceil(left / (m.c.strainRate * m.st.H0 * sim.dt()))) ));
+        }
+        engine.run(chunk);
+        const long n = n0 + chunk;
+        engine.copyState(sim, true);  // the contacts too: rows, snapshots and the shear's start read them
+        m.setAreas();
+        if (due(n, m.c.outputEvery)) m.writeRow();
+        if (due(n, m.c.vtkEvery) || due(n, m.c.contactsEvery)) m.snapshot();
+        if (m.st.stage == 0 && n % 100 == 0 && m.compressed()) {
+            m.writeRow();
+            m.startShear();
+        } else if (m.st.stage == 0 && n >= m.c.maxCompressionSteps) {
+            throw Error("isotropic compression did not settle in " + std::to_string(n) + " steps (isotropic.max_steps)");
+        } else if (m.st.stage == 1 && (m.st.H0 - m.box().z()) / m.st.H0 >= m.c.axialStrain) {
+            m.writeRow();
+            m.snapshot();
+            m.st.stage = 2;
+        }
+        if (due(n, m.c.checkpointEvery) || m.st.stage == 2) m.checkpoint();
+        m.status.stage = m.st.stage, m.status.steps = n;
+        if (m.cb.progress && n % 100 == 0) {
+            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            m.status.stepsPerSecond = wall > 0 ? double(n - s0) / wall : 0;
+            const double eps1 = m.axialStrain();
+            m.status.axialStrain = eps1;
+            m.status.remainingSeconds = m.st.stage == 1 && m.status.stepsPerSecond > 0
+                                            ? (m.c.axialStrain - eps1) / (m.c.strainRate * sim.dt()) / m.status.stepsPerSecond
                                             : -1;
             m.cb.report(progressOf(m.status, m.c));
         }

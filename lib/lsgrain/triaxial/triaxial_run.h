@@ -14,6 +14,7 @@
 #include "lsgrain/error.h"
 #include "lsgrain/progress.h"
 #include "lsgrain/triaxial/run_estimate.h"
+#include "lsgrain/triaxial/triaxial_engine.h"
 #include "lsgrain/triaxial/triaxial_config.h"
 #include "lsgrain/triaxial/triaxial_result.h"
 
@@ -36,6 +37,9 @@ struct TriaxialStatus {
 struct TriaxialSetup {
     std::function<void(const TriaxialEstimate&)> estimate;  ///< once, before the specimen is placed (not on resume)
     double availableMemoryBytes = 0;                       ///< 0: MemAvailable (run_estimate.h)
+    /// Steps the bodies in another engine (LIGGGHTS over MPI: liggghts/liggghts_engine.h); null:
+    /// our Simulation. The protocol, outputs and checkpoint are the same.
+    std::shared_ptr<TriaxialEngine> engine;
 };
 
 class TriaxialRun {
@@ -64,6 +68,7 @@ public:
 
 private:
     void runSteps();
+    void runEngineSteps();
     struct Impl;
     std::unique_ptr<Impl> m_;
 };

@@ -82,6 +82,7 @@ struct TriaxialRun::Impl {
     void build(bool resume);
     bool compressed() const;
     void startShear();
+    TriaxialWallControl wallControl() const;  // for an engine (triaxial_engine.h)
     double axialStrain() const { return st.stage >= 1 && st.H0 > 0 ? (st.H0 - box().z()) / st.H0 : 0; }
 };
 

@@ -16,6 +16,7 @@ void TriaxialRun::Impl::checkpoint() const
         f.write(reinterpret_cast<const char*>(t.data()), std::streamsize(n * sizeof(double)));
         sim->save(f);
     });
+    if (setup.engine) setup.engine->save(dir);
 }
 
 /// The run state from a checked checkpoint stream (checkpoint_guard.h); returns the snapshot times.

@@ -1,0 +1,392 @@
+#include "lsgrain/liggghts/liggghts_engine.h"
+#include "lsgrain/liggghts/collective.h"
+#include "lsgrain/liggghts/fix_lsgrain_nve.h"
+#include "lsgrain/liggghts/fix_lsgrain_walls.h"
+#include "lsgrain/liggghts/pair_lsgrain.h"
+#include "lsgrain/liggghts/styles.h"
+
+#include "lsgrain/error.h"
+#include "lsgrain/io/vdb_file.h"
+
+#include "atom.h"
+#include "atom_vec_ellipsoid.h"
+#include "force.h"
+#include "input.h"
+#include "lammps.h"
+#include "modify.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+namespace lsgrain {
+namespace {
+
+constexpr int kBodyWidth = 14;  // shape, x3, q (w x y z), v3, w3
+constexpr int kWallWidth = 6;   // point3, normal3
+
+std::string format(const char* f, double a)
+{
+    char b[64];
+    std::snprintf(b, sizeof b, f, a);
+    return b;
+}
+
+std::string vec(const Eigen::Vector3d& v)
+{
+    char b[100];
+    std::snprintf(b, sizeof b, "%.17g %.17g %.17g", v[0], v[1], v[2]);
+    return b;
+}
+
+// fix lsgrain/walls with the six planes (point, normal each) of `walls`.
+std::string wallsCommand(const double* walls)
+{
+    std::string c = "fix lsgrain_walls all lsgrain/walls";
+    for (int w = 0; w < 6; ++w) {
+        const double* d = walls + kWallWidth * w;
+        c += " plane " + vec({d[0], d[1], d[2]}) + " " + vec({d[3], d[4], d[5]});
+    }
+    return c;
+}
+
+std::string restartPath(const std::string& dir, long step) { return dir + "/liggghts/restart_" + std::to_string(step) + ".bin"; }
+
+}  // namespace
+
+LiggghtsEngine::LiggghtsEngine(MPI_Comm comm, const LiggghtsEngineOptions& o) : comm_(comm), o_(o)
+{
+    MPI_Comm_rank(comm_, &rank_);
+    MPI_Comm_size(comm_, &size_);
+}
+
+LiggghtsEngine::~LiggghtsEngine()
+{
+    if (leader() && !ended_) {
+        Message m;
+        m.op = kEnd;
+        broadcast(m);
+    }
+    delete lmp_;
+}
+
+void LiggghtsEngine::broadcast(Message& m) const
+{
+    int n[2] = {m.op, int(m.numbers.size())};
+    MPI_Bcast(n, 2, MPI_INT, 0, comm_);
+    m.op = n[0];
+    m.numbers.resize(std::size_t(n[1]));
+    if (n[1] > 0) MPI_Bcast(m.numbers.data(), n[1], MPI_DOUBLE, 0, comm_);
+    broadcastStrings(comm_, m.strings);
+}
+
+void LiggghtsEngine::serve()
+{
+    for (;;) {
+        Message m;
+        broadcast(m);
+        if (m.op == kEnd) break;
+        execute(m);
+    }
+    ended_ = true;
+}
+
+void LiggghtsEngine::execute(const Message& m)
+{
+    switch (m.op) {
+    case kStart: doStart(m); break;
+    case kResume: doResume(m); break;
+    case kControl: doControl(m); break;
+    case kRun:
+        // Every run does LIGGGHTS's full setup (a write_restart in between migrates atoms without
+        // their forces); after the first, the setup puts the last step's forces back instead of
+        // computing its own, so the chunks continue as one run (fix_lsgrain_nve.h).
+        command("run " + std::to_string(long(m.numbers[0])) + " post no");
+        keepForces(true);
+        break;
+    case kCopy: doCopy(); break;
+    case kSave: doSave(m.strings[0]); break;
+    default: break;
+    }
+}
+
+void LiggghtsEngine::keepForces(bool on)
+{
+    pair_->skipSetup = on, walls_->skipSetup = on;
+    dynamic_cast<FixLsgrainNve*>(lmp_->modify->fix[lmp_->modify->find_fix("lsgrain_nve")])->keepForces = on;
+}
+
+void LiggghtsEngine::command(const std::string& line)
+{
+    lmp_->input->one(line.c_str());
+}
+
+void LiggghtsEngine::open(const std::string& dir)
+{
+    dir_ = dir;
+    const std::string log = dir + "/liggghts/log.liggghts";
+    const char* args[] = {"lsgrain-liggghts", "-log", log.c_str(), "-screen", "none"};
+    lmp_ = new LAMMPS_NS::LAMMPS(5, const_cast<char**>(args), comm_);
+    registerLiggghtsStyles(lmp_);
+}
+
+void LiggghtsEngine::defineStyles(double dt, double margin)
+{
+    // pair_style lsgrain: the run's law; friction 0 until control() says otherwise.
+    const LinearLawParams& p = o_.law;
+    const char* modes[] = {"node", "traction", "deepest"};
+    std::string ps = "pair_style lsgrain library " + dir_ + "/liggghts/shapes.txt density " + format("%.17g", o_.density) + " nodes " +
+                     std::to_string(o_.nodes) + " law " + modes[int(p.mode)] + " kn " + format("%.17g", p.kn) + " ks " + format("%.17g", p.ks) +
+                     " kn_area " + format("%.17g", p.knArea) + " ks_area " + format("%.17g", p.ksArea) + " no_attraction " +
+                     (p.noAttraction ? "yes" : "no") + " friction 0 both_directions " + (o_.bothDirections ? "yes" : "no") + " margin " +
+                     format("%.17g", margin);
+    ps += p.restitution > 0 ? " restitution " + format("%.17g", p.restitution) : " damping_ratio " + format("%.17g", p.dampingRatio);
+    command(ps);
+    command("pair_coeff * *");
+    pair_ = dynamic_cast<PairLsgrain*>(lmp_->force->pair);
+    command("timestep " + format("%.17g", dt));
+}
+
+void LiggghtsEngine::start(const Simulation& sim, const std::string& dir)
+{
+    const std::string abs = std::filesystem::absolute(dir).lexically_normal().string();
+    std::filesystem::create_directories(abs + "/liggghts");
+    {  // the shape library, as pair_style lsgrain reads it
+        std::ofstream lib(abs + "/liggghts/shapes.txt");
+        lib << "# the shapes of " << abs << ", as loaded by lsgrain (level sets in m); line t is atom type t\n";
+        for (std::size_t k = 0; k < sim.shapes().size(); ++k) {
+            const std::string name = "shape_" + std::to_string(k) + ".vdb";
+            writeVdb(abs + "/liggghts/" + name, {sim.shape(int(k)).grid().deepCopy()});
+            lib << name << "\n";
+        }
+        if (!lib) throw Error(abs + "/liggghts/shapes.txt: cannot write");
+    }
+    Message m;
+    m.op = kStart;
+    m.numbers = {sim.dt(), sim.nodeMargin(), double(sim.bodies().size()), double(sim.shapes().size()), double(sim.steps()), sim.time()};
+    time_ = sim.time(), dt_ = sim.dt();
+    for (const Body& b : sim.bodies()) {
+        m.numbers.push_back(b.shape);
+        for (int k = 0; k < 3; ++k) m.numbers.push_back(b.x[k]);
+        m.numbers.insert(m.numbers.end(), {b.q.w(), b.q.x(), b.q.y(), b.q.z()});
+        for (int k = 0; k < 3; ++k) m.numbers.push_back(b.v[k]);
+        for (int k = 0; k < 3; ++k) m.numbers.push_back(b.w[k]);
+    }
+    for (const Wall& w : sim.walls())
+        for (const Eigen::Vector3d* v : {&w.point, &w.normal})
+            for (int k = 0; k < 3; ++k) m.numbers.push_back((*v)[k]);
+    m.strings = {abs};
+    broadcast(m);
+    execute(m);
+}
+
+void LiggghtsEngine::doStart(const Message& m)
+{
+    open(m.strings[0]);
+    const double dt = m.numbers[0], margin = m.numbers[1];
+    const int n = int(m.numbers[2]), types = int(m.numbers[3]);
+    steps0_ = long(m.numbers[4]);
+    const double* bodies = &m.numbers[6];
+    const double* walls = bodies + kBodyWidth * n;
+    Eigen::Vector3d lo(walls[0], walls[2 * kWallWidth + 1], walls[4 * kWallWidth + 2]), hi(walls[kWallWidth], walls[3 * kWallWidth + 1], walls[5 * kWallWidth + 2]);
+    const Eigen::Vector3d pad = 0.05 * (hi - lo);
+    lo -= pad, hi += pad;
+    for (const char* c : {"units si", "atom_style hybrid granular ellipsoid", "atom_modify map array sort 0 0", "boundary m m m", "newton off",
+                          "communicate single vel yes"})
+        command(c);
+    command("region lsgrain_box block " + format("%.17g", lo.x()) + " " + format("%.17g", hi.x()) + " " + format("%.17g", lo.y()) + " " +
+            format("%.17g", hi.y()) + " " + format("%.17g", lo.z()) + " " + format("%.17g", hi.z()) + " units box");
+    command("create_box " + std::to_string(types) + " lsgrain_box");
+    for (int k = 0; k < n; ++k) {
+        const double* b = bodies + kBodyWidth * k;
+        command("create_atoms " + std::to_string(int(b[0]) + 1) + " single " + vec({b[1], b[2], b[3]}) + " units box");
+    }
+    command("set atom * shape 1 1 1");  // every atom gets its ellipsoid bonus: the quaternion
+    defineStyles(dt, margin);
+    command("reset_timestep " + std::to_string(steps0_));
+    // The exact state (create_atoms rounds nothing, but quaternions, velocities and masses go in here).
+    auto* atom = lmp_->atom;
+    auto* av = static_cast<LAMMPS_NS::AtomVecEllipsoid*>(atom->style_match("ellipsoid"));
+    double rmin = 1e300;
+    for (const auto& s : pair_->shapes()) rmin = std::min(rmin, s->boundingRadius());
+    for (int i = 0; i < atom->nlocal; ++i) {
+        const double* d = bodies + kBodyWidth * (atom->tag[i] - 1);
+        Body b;
+        b.shape = int(d[0]), b.x = {d[1], d[2], d[3]}, b.q = Eigen::Quaterniond(d[4], d[5], d[6], d[7]), b.v = {d[8], d[9], d[10]}, b.w = {d[11], d[12], d[13]};
+        const Shape& s = pair_->shapeOfType(b.shape + 1);
+        auto& bonus = av->bonus[atom->ellipsoid[i]];
+        const Eigen::Vector3d I = s.principalInertia();  // the inertia-equivalent ellipsoid's semi-axes, for dumps
+        const double m5 = 2.5 / s.mass();
+        bonus.shape[0] = std::sqrt(std::max(m5 * (I[1] + I[2] - I[0]), 0.0));
+        bonus.shape[1] = std::sqrt(std::max(m5 * (I[0] + I[2] - I[1]), 0.0));
+        bonus.shape[2] = std::sqrt(std::max(m5 * (I[0] + I[1] - I[2]), 0.0));
+        bonus.quat[0] = b.q.w(), bonus.quat[1] = b.q.x(), bonus.quat[2] = b.q.y(), bonus.quat[3] = b.q.z();
+        const Eigen::Vector3d L = angularMomentum(b, I);
+        for (int k = 0; k < 3; ++k) atom->x[i][k] = b.x[k], atom->v[i][k] = b.v[k], atom->omega[i][k] = b.w[k], atom->angmom[i][k] = L[k];
+        atom->radius[i] = s.boundingRadius();
+        atom->rmass[i] = s.mass();
+    }
+    command("neighbor " + format("%.17g", 0.1 * rmin) + " bin");  // Simulation's broad-phase skin
+    command("neigh_modify delay 0 every 1 check yes");
+    command("fix lsgrain_nve all lsgrain/nve local_damping " + format("%.17g", o_.localDamping));
+    command(wallsCommand(walls));
+    walls_ = dynamic_cast<FixLsgrainWalls*>(lmp_->modify->fix[lmp_->modify->find_fix("lsgrain_walls")]);
+    walls_->setBoxAreas(true);
+    command("thermo_modify lost error");
+}
+
+void LiggghtsEngine::resume(const Simulation& sim, const std::string& dir)
+{
+    const std::string abs = std::filesystem::absolute(dir).lexically_normal().string();
+    const std::string path = restartPath(abs, sim.steps());
+    if (!std::filesystem::is_regular_file(path)) throw Error(path + ": no LIGGGHTS restart file for the checkpoint's step " + std::to_string(sim.steps()));
+    Message m;
+    m.op = kResume;
+    m.numbers = {sim.dt(), sim.nodeMargin(), double(sim.steps()), sim.time()};
+    time_ = sim.time(), dt_ = sim.dt();
+    for (const Wall& w : sim.walls())
+        for (const Eigen::Vector3d* v : {&w.point, &w.normal})
+            for (int k = 0; k < 3; ++k) m.numbers.push_back((*v)[k]);
+    m.strings = {abs, path};
+    broadcast(m);
+    execute(m);
+}
+
+void LiggghtsEngine::doResume(const Message& m)
+{
+    open(m.strings[0]);
+    steps0_ = long(m.numbers[2]);
+    command("read_restart " + m.strings[1]);
+    command("communicate single vel yes");
+    defineStyles(m.numbers[0], m.numbers[1]);
+    double rmin = 1e300;
+    for (const auto& s : pair_->shapes()) rmin = std::min(rmin, s->boundingRadius());
+    command("neighbor " + format("%.17g", 0.1 * rmin) + " bin");
+    command("neigh_modify delay 0 every 1 check yes");
+    command("fix lsgrain_nve all lsgrain/nve local_damping " + format("%.17g", o_.localDamping));
+    // The same walls: read_restart gives their positions, velocities and per-atom histories back.
+    command(wallsCommand(&m.numbers[4]));
+    walls_ = dynamic_cast<FixLsgrainWalls*>(lmp_->modify->fix[lmp_->modify->find_fix("lsgrain_walls")]);
+    walls_->setBoxAreas(true);
+    command("thermo_modify lost error");
+    keepForces(true);  // the restart file holds the last step's forces
+    if (lmp_->update->ntimestep != steps0_)
+        throw Error(m.strings[1] + ": restart at step " + std::to_string(lmp_->update->ntimestep) + ", the checkpoint at " + std::to_string(steps0_));
+}
+
+void LiggghtsEngine::control(const TriaxialWallControl& c)
+{
+    Message m;
+    m.op = kControl;
+    m.numbers = {double(c.stage), c.servo.target, c.servo.alpha, c.servo.maxSpeed, c.servo.minStiffness, c.topSpeed, c.friction, c.wallFriction};
+    broadcast(m);
+    execute(m);
+}
+
+void LiggghtsEngine::doControl(const Message& m)
+{
+    const auto& d = m.numbers;
+    ServoWall servo;
+    servo.target = d[1], servo.alpha = d[2], servo.maxSpeed = d[3], servo.minStiffness = d[4];
+    pair_->setFriction(d[6]);
+    for (int w = 0; w < 6; ++w) {
+        walls_->setFriction(w, d[7]);
+        if (d[0] == 0 || w < 4) walls_->setServo(w, servo);
+    }
+    if (d[0] != 0) {
+        walls_->setVelocity(4, Eigen::Vector3d::Zero());
+        walls_->setVelocity(5, d[5] * walls_->walls()[5].normal);
+    }
+}
+
+void LiggghtsEngine::run(long n)
+{
+    for (long k = 0; k < n; ++k) time_ += dt_;  // as Simulation::step adds it up
+    Message m;
+    m.op = kRun;
+    m.numbers = {double(n)};
+    broadcast(m);
+    execute(m);
+}
+
+void LiggghtsEngine::copyState(Simulation& sim, bool)
+{
+    Message m;
+    m.op = kCopy;
+    broadcast(m);
+    execute(m);
+    sim.adoptState(bodies_, wallState_, records_, steps_, time_, elastic_);
+}
+
+void LiggghtsEngine::doCopy()
+{
+    auto* atom = lmp_->atom;
+    auto* av = static_cast<LAMMPS_NS::AtomVecEllipsoid*>(atom->style_match("ellipsoid"));
+    const int n = int(atom->natoms);
+    std::vector<double> mine(std::size_t(kBodyWidth * n), 0.0), all(rank_ == 0 ? mine.size() : 0);
+    for (int i = 0; i < atom->nlocal; ++i) {
+        double* d = &mine[std::size_t(kBodyWidth * (atom->tag[i] - 1))];
+        const double* q = av->bonus[atom->ellipsoid[i]].quat;
+        d[0] = atom->type[i] - 1;
+        for (int k = 0; k < 3; ++k) d[1 + k] = atom->x[i][k], d[8 + k] = atom->v[i][k], d[11 + k] = atom->omega[i][k];
+        for (int k = 0; k < 4; ++k) d[4 + k] = q[k];
+    }
+    MPI_Reduce(mine.data(), all.data(), int(mine.size()), MPI_DOUBLE, MPI_SUM, 0, comm_);
+    // Contact records: bytes (ContactRecord is plain data), gathered to the leader.
+    std::vector<ContactRecord> local = pair_->records;
+    local.insert(local.end(), walls_->records.begin(), walls_->records.end());
+    const int bytes = int(local.size() * sizeof(ContactRecord));
+    std::vector<int> counts(static_cast<std::size_t>(size_)), offsets(static_cast<std::size_t>(size_));
+    MPI_Gather(&bytes, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_);
+    long total = 0;
+    for (int r = 0; r < size_; ++r) offsets[std::size_t(r)] = int(total), total += counts[std::size_t(r)];
+    std::vector<ContactRecord> gathered(rank_ == 0 ? std::size_t(total) / sizeof(ContactRecord) : 0);
+    MPI_Gatherv(local.data(), bytes, MPI_BYTE, gathered.data(), counts.data(), offsets.data(), MPI_BYTE, 0, comm_);
+    double e = pair_->elasticEnergy + walls_->elasticEnergy, eAll = 0;
+    MPI_Reduce(&e, &eAll, 1, MPI_DOUBLE, MPI_SUM, 0, comm_);
+    if (rank_ != 0) return;
+    bodies_.assign(std::size_t(n), Body{});
+    for (int t = 0; t < n; ++t) {
+        const double* d = &all[std::size_t(kBodyWidth * t)];
+        Body& b = bodies_[std::size_t(t)];
+        b.shape = int(d[0]), b.x = {d[1], d[2], d[3]}, b.q = Eigen::Quaterniond(d[4], d[5], d[6], d[7]), b.v = {d[8], d[9], d[10]}, b.w = {d[11], d[12], d[13]};
+    }
+    // Our engine's order: its contact list is sorted by (a, b), wall sides (b < 0) first.
+    std::sort(gathered.begin(), gathered.end(), [](const ContactRecord& x, const ContactRecord& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
+    records_ = std::move(gathered);
+    wallState_ = walls_->walls();
+    elastic_ = eAll;
+    steps_ = long(lmp_->update->ntimestep);
+}
+
+void LiggghtsEngine::save(const std::string& dir)
+{
+    Message m;
+    m.op = kSave;
+    m.strings = {std::filesystem::absolute(dir).lexically_normal().string()};
+    broadcast(m);
+    execute(m);
+}
+
+void LiggghtsEngine::doSave(const std::string& dir)
+{
+    // write_restart to a temporary name, then the leader renames it: restart_STEP.bin, the two newest kept
+    // (checkpoint.bin names the step it needs).
+    const long step = long(lmp_->update->ntimestep);
+    const std::string tmp = dir + "/liggghts/restart.tmp";
+    command("write_restart " + tmp);
+    if (rank_ != 0) return;
+    std::filesystem::rename(tmp, restartPath(dir, step));
+    std::vector<long> steps;
+    for (const auto& e : std::filesystem::directory_iterator(dir + "/liggghts")) {
+        const std::string f = e.path().filename().string();
+        if (f.rfind("restart_", 0) == 0 && f.size() > 12 && f.substr(f.size() - 4) == ".bin") steps.push_back(std::atol(f.c_str() + 8));
+    }
+    std::sort(steps.begin(), steps.end());
+    for (std::size_t k = 0; k + 2 < steps.size(); ++k) std::filesystem::remove(restartPath(dir, steps[k]));
+}
+
+}  // namespace lsgrain

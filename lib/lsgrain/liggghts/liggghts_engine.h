@@ -1,0 +1,88 @@
+// LiggghtsEngine: a triaxial run's bodies stepped by LIGGGHTS over MPI (issue 16 item 4),
+// behind triaxial/triaxial_engine.h, so `lsgrain-liggghts triaxial CONFIG --out DIR` runs our
+// protocol, recorder, outputs and checkpoints (TriaxialRun) with LIGGGHTS's domain decomposition,
+// neighbour lists, ghost exchange, contact history and restart files.
+// Rank 0 leads: TriaxialRun runs there and calls this engine; each call is broadcast and then done
+// by every rank together. The other ranks call serve(), which does the leader's calls until it
+// ends (the leader's destructor). Kept in the run folder's liggghts/: the shapes as .vdb files and
+// shapes.txt (pair_style lsgrain's library, loaded once per rank), log.liggghts, and restart.bin
+// (the checkpoint, written beside checkpoint.bin). One lsgrain thread per rank.
+// Units: SI.
+#pragma once
+#include "lsgrain/dem/contact_law.h"
+#include "lsgrain/triaxial/triaxial_engine.h"
+
+#include <mpi.h>
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+class LAMMPS;
+}
+
+namespace lsgrain {
+
+class FixLsgrainWalls;
+class PairLsgrain;
+
+/// What LIGGGHTS needs beyond the Simulation: TriaxialConfig's values.
+struct LiggghtsEngineOptions {
+    LinearLawParams law;
+    double density = 0;        ///< kg/m^3, with the density scaling
+    int nodes = 0;             ///< surface nodes per shape
+    double localDamping = 0;   ///< Cundall's alpha
+    bool bothDirections = true;
+};
+
+class LiggghtsEngine : public TriaxialEngine {
+public:
+    LiggghtsEngine(MPI_Comm comm, const LiggghtsEngineOptions& options);
+    ~LiggghtsEngine() override;
+    void start(const Simulation& sim, const std::string& dir) override;
+    void resume(const Simulation& sim, const std::string& dir) override;
+    void control(const TriaxialWallControl& c) override;
+    void run(long n) override;
+    void copyState(Simulation& sim, bool contacts) override;
+    void save(const std::string& dir) override;
+    /// Ranks other than 0: do the leader's calls until it ends.
+    void serve();
+    bool leader() const { return rank_ == 0; }
+
+private:
+    enum Op : int { kStart = 1, kResume, kControl, kRun, kCopy, kSave, kEnd };
+    struct Message {
+        int op = 0;
+        std::vector<double> numbers;
+        std::vector<std::string> strings;
+    };
+    void broadcast(Message& m) const;
+    void execute(const Message& m);
+    void open(const std::string& dir);
+    void command(const std::string& line);
+    void keepForces(bool on);
+    void defineStyles(double dt, double margin);
+    void doStart(const Message& m);
+    void doResume(const Message& m);
+    void doControl(const Message& m);
+    void doCopy();
+    void doSave(const std::string& dir);
+
+    MPI_Comm comm_;
+    int rank_ = 0, size_ = 1;
+    LiggghtsEngineOptions o_;
+    LAMMPS_NS::LAMMPS* lmp_ = nullptr;
+    PairLsgrain* pair_ = nullptr;
+    FixLsgrainWalls* walls_ = nullptr;
+    std::string dir_;
+    bool ended_ = false;
+    long steps0_ = 0;
+    // The leader's copy of the gathered state (copyState)
+    std::vector<Body> bodies_;
+    std::vector<Wall> wallState_;
+    std::vector<ContactRecord> records_;
+    double elastic_ = 0, time_ = 0, dt_ = 0;
+    long steps_ = 0;
+};
+
+}  // namespace lsgrain
