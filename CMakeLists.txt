@@ -13,6 +13,7 @@ option(LSGRAIN_BUILD_TESTS "Build the Catch2 tests" ON)
 option(LSGRAIN_BUILD_APPS "Build the lsgrain command-line tool" ON)
 option(LSGRAIN_BUILD_PYTHON "Build the Python module (pybind11)" ON)
 option(LSGRAIN_BUILD_FUZZERS "Build the libFuzzer targets (clang; scripts/sanitize.sh)" OFF)
+option(LSGRAIN_WITH_LIGGGHTS "Build lsgrain-liggghts where LIGGGHTS and MPI are installed (docs/scale-out.md)" ON)
 
 # Debian ships OpenVDB's find module here (it needs boost-iostreams and Imath).
 find_path(LSGRAIN_OPENVDB_MODULE_DIR FindOpenVDB.cmake

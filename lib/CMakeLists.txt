@@ -116,10 +116,12 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/lsgrain/version.h DESTINATION 
 # where Debian's libliggghts-dev and OpenMPI are installed (scripts/setup.sh installs them).
 # LIGGGHTS's headers are flat (error.h, memory.h, version.h, ...): -iquote keeps them away from
 # <...> includes. Never define SUPERQUADRIC_ACTIVE_FLAG: Debian built without it (class layouts).
-find_path(LSGRAIN_LIGGGHTS_INCLUDE lammps.h PATHS /usr/include/liggghts NO_DEFAULT_PATH)
-find_library(LSGRAIN_LIGGGHTS_LIBRARY liggghts)
-find_package(MPI COMPONENTS CXX QUIET)
-if(LSGRAIN_LIGGGHTS_INCLUDE AND LSGRAIN_LIGGGHTS_LIBRARY AND MPI_CXX_FOUND)
+if(LSGRAIN_WITH_LIGGGHTS)
+  find_path(LSGRAIN_LIGGGHTS_INCLUDE lammps.h PATHS /usr/include/liggghts NO_DEFAULT_PATH)
+  find_library(LSGRAIN_LIGGGHTS_LIBRARY liggghts)
+  find_package(MPI COMPONENTS CXX QUIET)
+endif()
+if(LSGRAIN_WITH_LIGGGHTS AND LSGRAIN_LIGGGHTS_INCLUDE AND LSGRAIN_LIGGGHTS_LIBRARY AND MPI_CXX_FOUND)
   set(LSGRAIN_HAVE_LIGGGHTS ON CACHE INTERNAL "")
   add_library(lsgrain_liggghts
     lsgrain/liggghts/collective.cpp

@@ -14,7 +14,7 @@ supp=$PWD/tests/fuzz/sanitizer_suppressions
 flags="-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined -fsanitize=fuzzer-no-link"
 flags+=" -fsanitize-ignorelist=$supp/ubsan_ignorelist.txt"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Asan -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
-  -DCMAKE_CXX_FLAGS="$flags" -DLSGRAIN_BUILD_APPS=OFF -DLSGRAIN_BUILD_PYTHON=OFF -DLSGRAIN_BUILD_FUZZERS=ON \
+  -DCMAKE_CXX_FLAGS="$flags" -DLSGRAIN_BUILD_APPS=OFF -DLSGRAIN_BUILD_PYTHON=OFF -DLSGRAIN_WITH_LIGGGHTS=OFF -DLSGRAIN_BUILD_FUZZERS=ON \
   -DLSGRAIN_FUZZ_SECONDS="$seconds" >/dev/null
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1:strict_init_order=1:check_initialization_order=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1

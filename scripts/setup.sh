@@ -10,6 +10,7 @@ pkgs=(cmake make g++ pkg-config
       python3 python3-numpy python3-matplotlib libopenvdb-tools python3-openvdb
       pybind11-dev python3-dev python3-pytest   # the Python module and its tests (docs/python.md)
       meshlab xvfb xauth   # the MeshLab APSS comparison (tests/cli/meshlab_apss.sh)
+      liggghts libliggghts-dev openmpi-bin libopenmpi-dev   # lsgrain-liggghts and its tests (docs/scale-out.md)
       )
 # VTK's own reader checks our .vtp snapshots (tests/test_dem_vtk.cpp). Debian's python3-vtk9
 # conflicts with python3-paraview: where ParaView's Python is installed, its VTK is used instead.

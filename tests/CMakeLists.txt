@@ -119,3 +119,12 @@ if(LSGRAIN_HAVE_LIGGGHTS)
 else()
   message(STATUS "lsgrain: the LIGGGHTS tests are skipped: LIGGGHTS or MPI not found")
 endif()
+if(LSGRAIN_HAVE_LIGGGHTS AND TARGET lsgrain_cli AND TARGET lsgrain_liggghts_driver)
+  add_test(NAME liggghts.triaxial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/liggghts/triaxial.sh $<TARGET_FILE:lsgrain_cli>
+           $<TARGET_FILE:lsgrain_liggghts_driver> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/liggghts_triaxial)
+  set_tests_properties(liggghts.triaxial PROPERTIES LABELS liggghts TIMEOUT 1800)
+  # 500 particles compressed to 100 kPa and sheared to 5 %, both engines, 2 ranks: the same bytes (~15 min).
+  add_test(NAME long:liggghts.compression500 COMMAND bash -c
+           "${PROJECT_SOURCE_DIR}/scripts/bench_liggghts.sh --particles 500 --strain 0.05 --ranks 2 | tee /dev/stderr | grep -q 'same bytes'")
+  set_tests_properties(long:liggghts.compression500 PROPERTIES LABELS long TIMEOUT 3600 ENVIRONMENT "LSGRAIN_BUILD=${PROJECT_BINARY_DIR}")
+endif()

@@ -6,13 +6,17 @@
 //   mpirun -np N lsgrain-liggghts triaxial CONFIG --out DIR [--resume]
 //       lsgrain's triaxial test (docs/triaxial.md) with LIGGGHTS stepping the bodies over the N
 //       ranks (lib/lsgrain/liggghts/liggghts_engine.h): the same outputs as `lsgrain triaxial`;
-//       Ctrl-C writes a checkpoint (checkpoint.bin and liggghts/restart_STEP.bin), --resume goes on.
+//       SIGUSR1 to mpirun writes a checkpoint (checkpoint.bin and liggghts/restart_STEP.bin) and
+//       stops; --resume goes on, bit-identically (docs/scale-out.md);
+//   mpirun -np N lsgrain-liggghts study triaxial CONFIG --out DIR [--resume]
+//       the paper's study (docs/study_triaxial.md), every level's triaxial test on LIGGGHTS.
 // One thread per rank for lsgrain's TBB code unless LSGRAIN_THREADS says otherwise.
 #include "lsgrain/liggghts/collective.h"
 #include "lsgrain/liggghts/liggghts_engine.h"
 #include "lsgrain/liggghts/styles.h"
 
 #include "lsgrain/error.h"
+#include "lsgrain/study/triaxial_study.h"
 #include "lsgrain/triaxial/triaxial_config.h"
 #include "lsgrain/triaxial/triaxial_run.h"
 
@@ -39,39 +43,71 @@ namespace {
 volatile std::sig_atomic_t gStop = 0;
 void onStop(int) { gStop = 1; }
 
-int runTriaxial(int argc, char** argv, int rank)
+// The followers serve one engine after another (a study has one per level) while rank 0 says so.
+void serveEngines()
 {
+    for (;;) {
+        int more = 0;
+        MPI_Bcast(&more, 1, MPI_INT, 0, MPI_COMM_WORLD);
+        if (!more) return;
+        lsgrain::LiggghtsEngine(MPI_COMM_WORLD).serve();
+    }
+}
+
+// `triaxial CONFIG --out DIR [--resume]` or `study triaxial CONFIG --out DIR [--resume]`.
+int runProtocol(int argc, char** argv, int rank)
+{
+    const bool study = std::strcmp(argv[1], "study") == 0;
     std::string config, out, error;
     bool resume = false;
-    for (int k = 2; k < argc; ++k) {
+    int k = 2;
+    if (study && (argc < 3 || std::strcmp(argv[2], "triaxial") != 0)) error = "usage: lsgrain-liggghts study triaxial CONFIG --out DIR [--resume]";
+    else if (study) k = 3;
+    for (; k < argc && error.empty(); ++k) {
         const std::string a = argv[k];
         if ((a == "--out" || a == "-o") && k + 1 < argc) out = argv[++k];
         else if (a == "--resume") resume = true;
         else if (config.empty() && a[0] != '-') config = a;
         else error = "unknown argument '" + a + "'";
     }
-    if (error.empty() && (config.empty() || out.empty())) error = "usage: lsgrain-liggghts triaxial CONFIG --out DIR [--resume]";
+    if (error.empty() && (config.empty() || out.empty()))
+        error = std::string("usage: lsgrain-liggghts ") + (study ? "study triaxial" : "triaxial") + " CONFIG --out DIR [--resume]";
     lsgrain::TriaxialConfig c;
-    if (error.empty())  // every rank reads the config; the lowest failing rank's message is printed once
+    lsgrain::TriaxialStudyConfig sc;
+    if (error.empty())  // rank 0 reads the config; its message is the one printed
         error = lsgrain::firstFailure(MPI_COMM_WORLD, [&] {
-            c = lsgrain::readTriaxialConfig(config);
-            if (!resume && std::filesystem::exists(out + "/checkpoint.bin"))
+            if (rank != 0) return;
+            if (study) sc = lsgrain::readTriaxialStudyConfig(config), c = sc.triaxial;
+            else c = lsgrain::readTriaxialConfig(config);
+            if (!study && !resume && std::filesystem::exists(out + "/checkpoint.bin"))
                 throw lsgrain::Error(out + ": holds a run already (use --resume, or another folder)");
         });
     if (!error.empty()) {
         if (rank == 0) std::fprintf(stderr, "lsgrain-liggghts: error: %s\n", error.c_str());
         return 1;
     }
-    // Ctrl-C: the leader checkpoints and ends the followers; they ignore the signal themselves.
-    std::signal(SIGINT, rank == 0 ? onStop : SIG_IGN);
-    std::signal(SIGTERM, rank == 0 ? onStop : SIG_IGN);
-    lsgrain::LiggghtsEngineOptions o;
-    o.law = c.law, o.density = c.density * c.densityScaling, o.localDamping = c.localDamping, o.nodes = c.nodes;
-    auto engine = std::make_shared<lsgrain::LiggghtsEngine>(MPI_COMM_WORLD, o);
+    // SIGUSR1 (mpirun forwards it: `kill -USR1 <mpirun>`, Slurm's --signal=USR1@120), SIGINT or
+    // SIGTERM: the leader writes a checkpoint and ends the followers, which ignore the signals.
+    // (mpirun itself ends the job soon after a Ctrl-C: the last periodic checkpoint remains.)
+    for (int sig : {SIGINT, SIGTERM, SIGUSR1}) std::signal(sig, rank == 0 ? onStop : SIG_IGN);
     if (rank != 0) {
-        engine->serve();
+        serveEngines();
         return 0;
     }
+    lsgrain::LiggghtsEngineOptions o;
+    o.law = c.law, o.density = c.density * c.densityScaling, o.localDamping = c.localDamping, o.nodes = c.nodes;
+    auto engine = [&o] {
+        int more = 1;
+        MPI_Bcast(&more, 1, MPI_INT, 0, MPI_COMM_WORLD);
+        return std::make_shared<lsgrain::LiggghtsEngine>(MPI_COMM_WORLD, o);
+    };
+    struct EndFollowers {  // however rank 0 leaves: the followers stop serving
+        ~EndFollowers()
+        {
+            int more = 0;
+            MPI_Bcast(&more, 1, MPI_INT, 0, MPI_COMM_WORLD);
+        }
+    } endFollowers;
     try {
         lsgrain::Callbacks cb;
         cb.stop = [] { return gStop != 0; };
@@ -82,19 +118,26 @@ int runTriaxial(int argc, char** argv, int rank)
                 const auto now = std::chrono::steady_clock::now();
                 if (now - *last < std::chrono::seconds(2)) return;
                 *last = now;
-                std::fprintf(stderr, "\rtriaxial: %s\033[K", p.text.c_str());
+                std::fprintf(stderr, "\r%s: %s\033[K", p.item.empty() ? "triaxial" : p.item.c_str(), p.text.c_str());
             };
         }
-        lsgrain::TriaxialSetup setup;
-        setup.engine = engine;
-        lsgrain::TriaxialRun run(c, out, resume, cb, setup);
+        int ranks = 1;
+        MPI_Comm_size(MPI_COMM_WORLD, &ranks);
         const auto t0 = std::chrono::steady_clock::now();
+        if (study) {
+            const lsgrain::TriaxialStudyResult r = lsgrain::runTriaxialStudy(sc, out, resume, cb, engine);
+            if (isatty(2)) std::fprintf(stderr, "\n");
+            std::printf("study (LIGGGHTS, %d ranks): %zu levels in %.1f s; %s/levels.csv\n", ranks, r.rows.size(),
+                        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), out.c_str());
+            return 0;
+        }
+        lsgrain::TriaxialSetup setup;
+        setup.engine = engine();
+        lsgrain::TriaxialRun run(c, out, resume, cb, setup);
         const long s0 = run.status().steps;
         run.run(cb);
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const lsgrain::TriaxialResult r = run.result();
-        int ranks = 1;
-        MPI_Comm_size(MPI_COMM_WORLD, &ranks);
         if (isatty(2)) std::fprintf(stderr, "\n");
         std::printf("triaxial (LIGGGHTS, %d ranks): e0 %.4f, phi_peak %.2f deg, done at step %ld (%ld steps in %.1f s: %.0f particle-steps/s with %zu particles); "
                     "%s/summary.json\n",
@@ -118,11 +161,11 @@ int main(int argc, char** argv)
     const char* env = std::getenv("LSGRAIN_THREADS");
     const int threads = env && std::atoi(env) > 0 ? std::atoi(env) : 1;
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
-    if (argc > 1 && std::strcmp(argv[1], "triaxial") == 0) {
+    if (argc > 1 && (std::strcmp(argv[1], "triaxial") == 0 || std::strcmp(argv[1], "study") == 0)) {
         MPI_Init(&argc, &argv);
         int rank = 0;
         MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-        const int rc = runTriaxial(argc, argv, rank);
+        const int rc = runProtocol(argc, argv, rank);
         MPI_Finalize();
         return rc;
     }

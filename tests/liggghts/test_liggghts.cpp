@@ -4,7 +4,8 @@
 //                                        there are two): force and torque equal our engine's within
 //                                        1e-12 relative for the node, traction and deepest laws,
 //                                        then 50 steps with damping and friction; a body against a
-//                                        moving plane (fix lsgrain/walls) likewise
+//                                        moving plane (fix lsgrain/walls) likewise; a free body
+//                                        spun about its intermediate axis (flips, |L|, energy)
 //   test_liggghts packing DIR ASSETS OUT 200 bodies, 500 steps from the same state, same law, dt
 //                                        and integrator: positions and orientations within 1e-9;
 //                                        linear and angular momentum conserved; the state to OUT
@@ -246,6 +247,53 @@ void wallTest(const std::string& dir, const std::string& assets)
     }
 }
 
+// --- free rotation --------------------------------------------------------------------------------
+// One ballast body spun about its intermediate principal axis (Dzhanibekov): fix lsgrain/nve
+// against our engine's integrator, the flips, and the kinetic energy and |L| it keeps.
+void rotationTest(const std::string& dir, const std::string& assets)
+{
+    const double density = 2700;
+    const int nodes = 500;
+    auto shapes = makeShapes(dir, assets, density, nodes);
+    const Shape& s = *shapes[0];
+    const Eigen::Vector3d I = s.principalInertia();
+    Body A;
+    A.shape = 0;
+    A.q = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()));
+    A.w = A.q * Eigen::Vector3d(0.5, 20.0, 0.5);  // rad/s, body axes: about the intermediate one
+    SimulationOptions so;
+    so.dt = 5e-5;  // s: below the stability limit of one kn = 4e6 N/m contact (unused here)
+    LinearLawParams p;
+    p.mode = LinearLawParams::Mode::deepest, p.kn = p.ks = 4e6;
+    Simulation sim(shapes, std::make_shared<LinearContactLaw>(p), so);
+    sim.addBody(A);
+    const double e0 = sim.kineticEnergy(), l0 = angularMomentum(A, I).norm();
+    const Eigen::Vector3d L = angularMomentum(A, I).normalized();
+    int flips = 0;
+    double sign = 1;
+    for (int k = 0; k < 100000; ++k) {
+        sim.step();
+        const double c = (sim.bodies()[0].q * Eigen::Vector3d::UnitY()).dot(L);
+        if (c * sign < -0.9) ++flips, sign = -sign;
+    }
+    LiggghtsSession lig(0.3, 3, dir + "/log.rotation");
+    lig.addBodies({A}, shapes);
+    lig.command(pairStyle(dir, p, density, nodes, 0, s.voxelSize()));
+    lig.command("pair_coeff * *");
+    lig.command("timestep 5e-5");
+    lig.command("fix integrate all lsgrain/nve");
+    lig.command("run 100000");
+    const auto st = lig.state();
+    const Body& b = sim.bodies()[0];
+    const double dq = (st[0].body.q.coeffs() - b.q.coeffs()).norm(), dw = (st[0].body.w - b.w).norm() / b.w.norm();
+    const double de = std::abs(lsgrain::kineticEnergy(st[0].body, s.mass(), I) / e0 - 1), dl = std::abs(angularMomentum(st[0].body, I).norm() / l0 - 1);
+    check(flips >= 2, "free rotation about the intermediate axis: " + std::to_string(flips) + " flips of the body's y axis against L in 5 s (>= 2)");
+    check(dq <= 1e-12 && dw <= 1e-12, "free rotation, 100000 steps: LIGGGHTS against our engine |dq| " + fmt(dq) + ", |dw|/|w| " + fmt(dw) + " (<= 1e-12)");
+    // Each sub-rotation keeps |L| exactly but for round-off (the w <-> L conversions, ~1e-15 a
+    // step: 1e-9 over 1e5 steps); the energy to O((w dt)^2) = 1e-6 with no drift (symplectic).
+    check(dl <= 1e-9 && de <= 1e-5, "free rotation: |L| changed by " + fmt(dl) + " (<= 1e-9), kinetic energy by " + fmt(de) + " (<= 1e-5)");
+}
+
 // --- packing ----------------------------------------------------------------------------------
 struct Momenta {
     Eigen::Vector3d P = Eigen::Vector3d::Zero(), L = Eigen::Vector3d::Zero();
@@ -384,7 +432,7 @@ int main(int argc, char** argv)
     const std::string mode = argc > 1 ? argv[1] : "";
     openvdb::initialize();
     try {
-        if (mode == "pair" && argc == 4) pairTest(argv[2], argv[3]), wallTest(argv[2], argv[3]);
+        if (mode == "pair" && argc == 4) pairTest(argv[2], argv[3]), wallTest(argv[2], argv[3]), rotationTest(argv[2], argv[3]);
         else if (mode == "packing" && argc == 5) packingTest(argv[2], argv[3], argv[4]);
         else if (mode == "agree" && argc >= 4) agreeTest(std::vector<std::string>(argv + 2, argv + argc));
         else check(false, "usage: test_liggghts pair DIR ASSETS | packing DIR ASSETS OUT | agree OUT...");

@@ -78,4 +78,13 @@ ContactLoads contactLoads(const ContactEvaluation& e, const Eigen::Vector3d& xa,
     return l;
 }
 
+ContactRecord contactRecord(int a, int b, const ContactEvaluation& e, bool sliding)
+{
+    const ContactGeometry& g = e.geometry;
+    const ContactForce& f = e.force;
+    const double fnNorm = f.normal.norm(), sNorm = g.S.norm();
+    return {a, b, g.point, sNorm > 0 ? Eigen::Vector3d(g.S / sNorm) : fnNorm > 0 ? Eigen::Vector3d(f.normal / fnNorm) : Eigen::Vector3d::UnitZ(),
+            f.normal, f.tangential, g.depth, g.count, g.countFirst, sliding};
+}
+
 }  // namespace lsgrain

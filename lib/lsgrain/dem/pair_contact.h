@@ -13,6 +13,7 @@
 #pragma once
 #include "lsgrain/dem/contact_geometry.h"
 #include "lsgrain/dem/contact_law.h"
+#include "lsgrain/dem/contact_record.h"
 #include "lsgrain/dem/rigid_body.h"
 #include "lsgrain/dem/shape.h"
 #include "lsgrain/dem/wall.h"
@@ -64,5 +65,9 @@ ContactEvaluation evaluateBodyWall(const Shape& sa, const Body& A, const Pose& p
 
 /// The loads of evaluation e on bodies at xa and xb (for a wall, xb is unused).
 ContactLoads contactLoads(const ContactEvaluation& e, const Eigen::Vector3d& xa, const Eigen::Vector3d& xb);
+
+/// The record of a touching evaluation between a and b (a body or a wall side); its normal is the
+/// law's (S / |S|), not the force's direction, which flips when the dashpot pulls.
+ContactRecord contactRecord(int a, int b, const ContactEvaluation& e, bool sliding);
 
 }  // namespace lsgrain

@@ -184,11 +184,7 @@ void Simulation::forces(double dt)
             w.stiffness += f.stiffness;
         }
         elastic_ += f.energy;
-        const double fnNorm = f.normal.norm();
-        // The law's normal (S / |S|), not the force's direction, which flips when the dashpot pulls.
-        const double sNorm = g.S.norm();
-        records_.push_back({c.a, c.b, g.point, sNorm > 0 ? Eigen::Vector3d(g.S / sNorm) : fnNorm > 0 ? Eigen::Vector3d(f.normal / fnNorm) : Eigen::Vector3d::UnitZ(),
-                            f.normal, f.tangential, g.depth, g.count, g.countFirst, c.history.sliding});
+        records_.push_back(contactRecord(c.a, c.b, c.eval, c.history.sliding));
     }
     for (std::size_t i = 0; i < bodies_.size(); ++i) {  // a contact too stiff for dt would blow up
         const Shape& s = shape(bodies_[i].shape);

@@ -175,10 +175,7 @@ void FixLsgrainWalls::contacts(bool setup)
             else
                 for (int k = 0; k < 3; ++k) atom->f[i][k] += l.force[k], atom->torque[i][k] += l.torqueA[k];
             local.insert(local.end(), {double(atom->tag[i]), double(w), l.force[0], l.force[1], l.force[2], e.force.stiffness});
-            const double sNorm = g.S.norm(), fnNorm = e.force.normal.norm();
-            records.push_back({atom->tag[i] - 1, wallSide(w), g.point,
-                               sNorm > 0 ? Eigen::Vector3d(g.S / sNorm) : fnNorm > 0 ? Eigen::Vector3d(e.force.normal / fnNorm) : Eigen::Vector3d::UnitZ(),
-                               e.force.normal, e.force.tangential, g.depth, g.count, g.countFirst, ch.sliding});
+            records.push_back(contactRecord(atom->tag[i] - 1, wallSide(w), e, ch.sliding));
             elasticEnergy += e.force.energy;
         }
     }

@@ -107,7 +107,7 @@ void LiggghtsEngine::execute(const Message& m)
         command("run " + std::to_string(long(m.numbers[0])) + " post no");
         keepForces(true);
         break;
-    case kCopy: doCopy(); break;
+    case kCopy: doCopy(m.numbers[0] != 0); break;
     case kSave: doSave(m.strings[0]); break;
     default: break;
     }
@@ -133,18 +133,24 @@ void LiggghtsEngine::open(const std::string& dir)
     registerLiggghtsStyles(lmp_);
 }
 
-void LiggghtsEngine::defineStyles(double dt, double margin)
+std::vector<std::string> LiggghtsEngine::styleCommands(const std::string& dir, double margin) const
 {
-    // pair_style lsgrain: the run's law; friction 0 until control() says otherwise.
+    // pair_style lsgrain with the run's law (friction 0 until control() says otherwise), and the
+    // integrator: built by the leader, sent to every rank.
     const LinearLawParams& p = o_.law;
     const char* modes[] = {"node", "traction", "deepest"};
-    std::string ps = "pair_style lsgrain library " + dir_ + "/liggghts/shapes.txt density " + format("%.17g", o_.density) + " nodes " +
+    std::string ps = "pair_style lsgrain library " + dir + "/liggghts/shapes.txt density " + format("%.17g", o_.density) + " nodes " +
                      std::to_string(o_.nodes) + " law " + modes[int(p.mode)] + " kn " + format("%.17g", p.kn) + " ks " + format("%.17g", p.ks) +
                      " kn_area " + format("%.17g", p.knArea) + " ks_area " + format("%.17g", p.ksArea) + " no_attraction " +
                      (p.noAttraction ? "yes" : "no") + " friction 0 both_directions " + (o_.bothDirections ? "yes" : "no") + " margin " +
                      format("%.17g", margin);
     ps += p.restitution > 0 ? " restitution " + format("%.17g", p.restitution) : " damping_ratio " + format("%.17g", p.dampingRatio);
-    command(ps);
+    return {ps, "fix lsgrain_nve all lsgrain/nve local_damping " + format("%.17g", o_.localDamping)};
+}
+
+void LiggghtsEngine::defineStyles(const std::string& pairStyle, double dt)
+{
+    command(pairStyle);
     command("pair_coeff * *");
     pair_ = dynamic_cast<PairLsgrain*>(lmp_->force->pair);
     command("timestep " + format("%.17g", dt));
@@ -179,6 +185,7 @@ void LiggghtsEngine::start(const Simulation& sim, const std::string& dir)
         for (const Eigen::Vector3d* v : {&w.point, &w.normal})
             for (int k = 0; k < 3; ++k) m.numbers.push_back((*v)[k]);
     m.strings = {abs};
+    for (const std::string& c : styleCommands(abs, sim.nodeMargin())) m.strings.push_back(c);
     broadcast(m);
     execute(m);
 }
@@ -186,7 +193,7 @@ void LiggghtsEngine::start(const Simulation& sim, const std::string& dir)
 void LiggghtsEngine::doStart(const Message& m)
 {
     open(m.strings[0]);
-    const double dt = m.numbers[0], margin = m.numbers[1];
+    const double dt = m.numbers[0];  // m.numbers[1], the margin, is in the pair_style command
     const int n = int(m.numbers[2]), types = int(m.numbers[3]);
     steps0_ = long(m.numbers[4]);
     const double* bodies = &m.numbers[6];
@@ -205,7 +212,7 @@ void LiggghtsEngine::doStart(const Message& m)
         command("create_atoms " + std::to_string(int(b[0]) + 1) + " single " + vec({b[1], b[2], b[3]}) + " units box");
     }
     command("set atom * shape 1 1 1");  // every atom gets its ellipsoid bonus: the quaternion
-    defineStyles(dt, margin);
+    defineStyles(m.strings[1], dt);
     command("reset_timestep " + std::to_string(steps0_));
     // The exact state (create_atoms rounds nothing, but quaternions, velocities and masses go in here).
     auto* atom = lmp_->atom;
@@ -231,7 +238,7 @@ void LiggghtsEngine::doStart(const Message& m)
     }
     command("neighbor " + format("%.17g", 0.1 * rmin) + " bin");  // Simulation's broad-phase skin
     command("neigh_modify delay 0 every 1 check yes");
-    command("fix lsgrain_nve all lsgrain/nve local_damping " + format("%.17g", o_.localDamping));
+    command(m.strings[2]);
     command(wallsCommand(walls));
     walls_ = dynamic_cast<FixLsgrainWalls*>(lmp_->modify->fix[lmp_->modify->find_fix("lsgrain_walls")]);
     walls_->setBoxAreas(true);
@@ -251,6 +258,7 @@ void LiggghtsEngine::resume(const Simulation& sim, const std::string& dir)
         for (const Eigen::Vector3d* v : {&w.point, &w.normal})
             for (int k = 0; k < 3; ++k) m.numbers.push_back((*v)[k]);
     m.strings = {abs, path};
+    for (const std::string& c : styleCommands(abs, sim.nodeMargin())) m.strings.push_back(c);
     broadcast(m);
     execute(m);
 }
@@ -260,13 +268,14 @@ void LiggghtsEngine::doResume(const Message& m)
     open(m.strings[0]);
     steps0_ = long(m.numbers[2]);
     command("read_restart " + m.strings[1]);
+    command("newton off");  // not kept in LIGGGHTS's restart files
     command("communicate single vel yes");
-    defineStyles(m.numbers[0], m.numbers[1]);
+    defineStyles(m.strings[2], m.numbers[0]);
     double rmin = 1e300;
     for (const auto& s : pair_->shapes()) rmin = std::min(rmin, s->boundingRadius());
     command("neighbor " + format("%.17g", 0.1 * rmin) + " bin");
     command("neigh_modify delay 0 every 1 check yes");
-    command("fix lsgrain_nve all lsgrain/nve local_damping " + format("%.17g", o_.localDamping));
+    command(m.strings[3]);
     // The same walls: read_restart gives their positions, velocities and per-atom histories back.
     command(wallsCommand(&m.numbers[4]));
     walls_ = dynamic_cast<FixLsgrainWalls*>(lmp_->modify->fix[lmp_->modify->find_fix("lsgrain_walls")]);
@@ -312,16 +321,17 @@ void LiggghtsEngine::run(long n)
     execute(m);
 }
 
-void LiggghtsEngine::copyState(Simulation& sim, bool)
+void LiggghtsEngine::copyState(Simulation& sim, bool contacts)
 {
     Message m;
     m.op = kCopy;
+    m.numbers = {contacts ? 1.0 : 0.0};
     broadcast(m);
     execute(m);
     sim.adoptState(bodies_, wallState_, records_, steps_, time_, elastic_);
 }
 
-void LiggghtsEngine::doCopy()
+void LiggghtsEngine::doCopy(bool contacts)
 {
     auto* atom = lmp_->atom;
     auto* av = static_cast<LAMMPS_NS::AtomVecEllipsoid*>(atom->style_match("ellipsoid"));
@@ -336,8 +346,11 @@ void LiggghtsEngine::doCopy()
     }
     MPI_Reduce(mine.data(), all.data(), int(mine.size()), MPI_DOUBLE, MPI_SUM, 0, comm_);
     // Contact records: bytes (ContactRecord is plain data), gathered to the leader.
-    std::vector<ContactRecord> local = pair_->records;
-    local.insert(local.end(), walls_->records.begin(), walls_->records.end());
+    std::vector<ContactRecord> local;
+    if (contacts) {
+        local = pair_->records;
+        local.insert(local.end(), walls_->records.begin(), walls_->records.end());
+    }
     const int bytes = int(local.size() * sizeof(ContactRecord));
     std::vector<int> counts(static_cast<std::size_t>(size_)), offsets(static_cast<std::size_t>(size_));
     MPI_Gather(&bytes, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_);

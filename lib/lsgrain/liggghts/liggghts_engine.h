@@ -37,7 +37,8 @@ struct LiggghtsEngineOptions {
 
 class LiggghtsEngine : public TriaxialEngine {
 public:
-    LiggghtsEngine(MPI_Comm comm, const LiggghtsEngineOptions& options);
+    /// The options matter on rank 0 only (it sends the styles to the others).
+    LiggghtsEngine(MPI_Comm comm, const LiggghtsEngineOptions& options = {});
     ~LiggghtsEngine() override;
     void start(const Simulation& sim, const std::string& dir) override;
     void resume(const Simulation& sim, const std::string& dir) override;
@@ -61,11 +62,12 @@ private:
     void open(const std::string& dir);
     void command(const std::string& line);
     void keepForces(bool on);
-    void defineStyles(double dt, double margin);
+    std::vector<std::string> styleCommands(const std::string& dir, double margin) const;
+    void defineStyles(const std::string& pairStyle, double dt);
     void doStart(const Message& m);
     void doResume(const Message& m);
     void doControl(const Message& m);
-    void doCopy();
+    void doCopy(bool contacts);
     void doSave(const std::string& dir);
 
     MPI_Comm comm_;

@@ -70,6 +70,7 @@ LiggghtsPairSettings parsePairSettings(const std::vector<std::string>& a)
         else if (key == "margin") s.margin = number(0);
         else if (key == "friction") s.friction = number(0);
         else if (key == "both_directions") s.bothDirections = yesNo(key, v);
+        else if (key == "set_atoms") s.setAtoms = yesNo(key, v);
         else if (key == "no_attraction") s.law.noAttraction = yesNo(key, v);
         else if (key == "kn") s.law.kn = number(0), haveKn = true;
         else if (key == "ks") s.law.ks = number(0), haveKs = true;
@@ -210,6 +211,7 @@ void PairLsgrain::checkAtoms()
             const std::string who = "pair lsgrain: atom " + std::to_string(atom->tag[i]);
             if (atom->ellipsoid[i] < 0) throw Error(who + " has no orientation (set its ellipsoid shape)");
             const Shape& sh = shapeOfType(atom->type[i]);
+            if (s_.setAtoms) atom->radius[i] = sh.boundingRadius(), atom->rmass[i] = sh.mass();
             if (atom->radius[i] < sh.boundingRadius() * (1 - 1e-12))
                 throw Error(who + ": radius " + num(atom->radius[i]) + " m is below its shape's bounding radius " + num(sh.boundingRadius()) + " m");
         }
@@ -317,10 +319,7 @@ void PairLsgrain::compute(int eflag, int vflag)
             }
             if (eflag_global) eng_vdwl += (a < nlocal && b < nlocal ? 1.0 : 0.5) * e.force.energy;
             if (a < nlocal) {  // as Simulation::forces records it
-                const double sNorm = g.S.norm(), fnNorm = e.force.normal.norm();
-                records.push_back({tag[a] - 1, tag[b] - 1, g.point,
-                                   sNorm > 0 ? Eigen::Vector3d(g.S / sNorm) : fnNorm > 0 ? Eigen::Vector3d(e.force.normal / fnNorm) : Eigen::Vector3d::UnitZ(),
-                                   e.force.normal, e.force.tangential, g.depth, g.count, g.countFirst, ch.sliding});
+                records.push_back(contactRecord(tag[a] - 1, tag[b] - 1, e, ch.sliding));
                 elasticEnergy += e.force.energy;
             }
         }

@@ -3,10 +3,11 @@
 // physics. Bodies are atoms of `atom_style hybrid granular ellipsoid`: x, v, the ellipsoid
 // bonus's quaternion (body -> world, LIGGGHTS order w x y z), omega (world angular velocity,
 // rad/s); the atom type names the shape (type t = line t of the library file). `radius` is the
-// broad phase: it must be at least the shape's bounding radius.
+// broad phase: at least the shape's bounding radius. With set_atoms yes (the default) every run's
+// set-up gives each atom its shape's bounding radius and mass (density x volume).
 //   pair_style lsgrain library FILE density RHO nodes N law node|traction|deepest kn K ks K
 //              [kn_area K ks_area K] [restitution E | damping_ratio Z] [no_attraction yes|no]
-//              [friction MU] [both_directions yes|no] [margin M] [grid NAME] [scale S]
+//              [friction MU] [both_directions yes|no] [margin M] [grid NAME] [scale S] [set_atoms yes|no]
 //   pair_coeff * *
 // Units: SI (units si): m, kg/m^3, N/m, N/m^3, s. Needs `newton off`, `communicate single vel yes`.
 // Kept per contact: the tangential spring and the sliding flag (4 doubles, the lower tag's
@@ -37,6 +38,7 @@ struct LiggghtsPairSettings {
     LinearLawParams law;
     double friction = 0;
     bool bothDirections = true;
+    bool setAtoms = true;
 };
 
 /// Parses the arguments; throws lsgrain::Error naming the bad or unknown keyword.

@@ -66,7 +66,8 @@ nlohmann::json settingsJson(const TriaxialStudyConfig& c, const std::string& abr
 
 }  // namespace
 
-TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& c, const std::string& dir, bool resume, const Callbacks& cb)
+TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& c, const std::string& dir, bool resume, const Callbacks& cb,
+                                     const std::function<std::shared_ptr<TriaxialEngine>()>& engine)
 {
     validateStudyLevels(c.levelsPct);
     std::error_code ec;
@@ -140,7 +141,9 @@ TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& c, const std::st
             const bool hasCheckpoint = fs::exists(runDir + "/checkpoint.bin", ec);
             if (!hasCheckpoint) fs::remove_all(runDir, ec);  // a level stopped before its first checkpoint starts again
             Callbacks levelCb = cb.within(levelName(level));
-            TriaxialRun run(tc, runDir, hasCheckpoint, levelCb);
+            TriaxialSetup setup;
+            if (engine) setup.engine = engine();
+            TriaxialRun run(tc, runDir, hasCheckpoint, levelCb, setup);
             levelCb.progress = [&](const Progress&) {
                 const TriaxialStatus& s = run.status();
                 const double f = s.stage == 0 ? 0.1 * std::min(1.0, double(s.steps) / double(tc.maxCompressionSteps))

@@ -9,12 +9,16 @@
 // folder runs before anything is written. Progress (progress.h): stage "abrasion" per shape file,
 // then per level (item "A20.0") "compression", "shear", "analysis", done of total in "levels"
 // (a level's fraction included) with the whole study's time left. A stop writes the running
-// level's checkpoint and throws Interrupted.
+// level's checkpoint and throws Interrupted. `engine` (optional) makes each level's engine, e.g.
+// LIGGGHTS over MPI (lsgrain-liggghts study triaxial; docs/scale-out.md): the same outputs.
 #pragma once
 #include "lsgrain/progress.h"
+#include "lsgrain/triaxial/triaxial_engine.h"
 #include "lsgrain/study/level_table.h"
 #include "lsgrain/study/triaxial_study_config.h"
 
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -26,6 +30,7 @@ struct TriaxialStudyResult {
 };
 
 TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& config, const std::string& dir, bool resume,
-                                     const Callbacks& callbacks = {});
+                                     const Callbacks& callbacks = {},
+                                     const std::function<std::shared_ptr<TriaxialEngine>()>& engine = {});
 
 }  // namespace lsgrain

@@ -36,7 +36,8 @@ public:
     /// Copies the engine's state into sim (Simulation::adoptState); with contacts, the touching
     /// contacts too (else sim keeps none).
     virtual void copyState(Simulation& sim, bool contacts) = 0;
-    /// Writes the engine's checkpoint into `dir`.
+    /// Writes the engine's checkpoint for the current step into `dir`, before checkpoint.bin is
+    /// written; it keeps the previous one (a kill between the two leaves checkpoint.bin on it).
     virtual void save(const std::string& dir) = 0;
 };
 

@@ -281,16 +281,24 @@ void TriaxialRun::runEngineSteps()
         }
         engine.run(chunk);
         const long n = n0 + chunk;
-        engine.copyState(sim, true);  // the contacts too: rows, snapshots and the shear's start read them
-        m.setAreas();
+        // The contacts (gathered from every rank) only where a row, a snapshot or a stage change reads them.
+        bool withContacts = due(n, m.c.outputEvery) || due(n, m.c.vtkEvery) || due(n, m.c.contactsEvery);
+        auto copy = [&](bool contacts) {
+            engine.copyState(sim, contacts);
+            m.setAreas();
+            withContacts = contacts;
+        };
+        copy(withContacts);
         if (due(n, m.c.outputEvery)) m.writeRow();
         if (due(n, m.c.vtkEvery) || due(n, m.c.contactsEvery)) m.snapshot();
         if (m.st.stage == 0 && n % 100 == 0 && m.compressed()) {
+            if (!withContacts) copy(true);
             m.writeRow();
             m.startShear();
         } else if (m.st.stage == 0 && n >= m.c.maxCompressionSteps) {
             throw Error("isotropic compression did not settle in " + std::to_string(n) + " steps (isotropic.max_steps)");
         } else if (m.st.stage == 1 && (m.st.H0 - m.box().z()) / m.st.H0 >= m.c.axialStrain) {
+            if (!withContacts) copy(true);
             m.writeRow();
             m.snapshot();
             m.st.stage = 2;

@@ -8,6 +8,9 @@ namespace lsgrain {
 
 void TriaxialRun::Impl::checkpoint() const
 {
+    // An engine's checkpoint first: killed between the two, checkpoint.bin still names the
+    // engine's previous one, which it keeps (triaxial_engine.h).
+    if (setup.engine) setup.engine->save(dir);
     writeTriaxialCheckpoint(dir + "/checkpoint.bin", c, [this](std::ostream& f) {
         f.write(reinterpret_cast<const char*>(&st), sizeof st);
         const auto& t = vtk->times();
@@ -16,7 +19,6 @@ void TriaxialRun::Impl::checkpoint() const
         f.write(reinterpret_cast<const char*>(t.data()), std::streamsize(n * sizeof(double)));
         sim->save(f);
     });
-    if (setup.engine) setup.engine->save(dir);
 }
 
 /// The run state from a checked checkpoint stream (checkpoint_guard.h); returns the snapshot times.
