@@ -126,6 +126,7 @@ if(LSGRAIN_WITH_LIGGGHTS AND LSGRAIN_LIGGGHTS_INCLUDE AND LSGRAIN_LIGGGHTS_LIBRA
   add_library(lsgrain_liggghts
     lsgrain/liggghts/collective.cpp
     lsgrain/liggghts/pair_lsgrain.cpp
+    lsgrain/liggghts/pair_settings.cpp
     lsgrain/liggghts/fix_lsgrain_nve.cpp
     lsgrain/liggghts/fix_lsgrain_walls.cpp
     lsgrain/liggghts/styles.cpp

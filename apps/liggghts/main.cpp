@@ -43,17 +43,6 @@ namespace {
 volatile std::sig_atomic_t gStop = 0;
 void onStop(int) { gStop = 1; }
 
-// The followers serve one engine after another (a study has one per level) while rank 0 says so.
-void serveEngines()
-{
-    for (;;) {
-        int more = 0;
-        MPI_Bcast(&more, 1, MPI_INT, 0, MPI_COMM_WORLD);
-        if (!more) return;
-        lsgrain::LiggghtsEngine(MPI_COMM_WORLD).serve();
-    }
-}
-
 // `triaxial CONFIG --out DIR [--resume]` or `study triaxial CONFIG --out DIR [--resume]`.
 int runProtocol(int argc, char** argv, int rank)
 {
@@ -91,23 +80,13 @@ int runProtocol(int argc, char** argv, int rank)
     // (mpirun itself ends the job soon after a Ctrl-C: the last periodic checkpoint remains.)
     for (int sig : {SIGINT, SIGTERM, SIGUSR1}) std::signal(sig, rank == 0 ? onStop : SIG_IGN);
     if (rank != 0) {
-        serveEngines();
+        lsgrain::LiggghtsEngineSeries::serve(MPI_COMM_WORLD);
         return 0;
     }
     lsgrain::LiggghtsEngineOptions o;
     o.law = c.law, o.density = c.density * c.densityScaling, o.localDamping = c.localDamping, o.nodes = c.nodes;
-    auto engine = [&o] {
-        int more = 1;
-        MPI_Bcast(&more, 1, MPI_INT, 0, MPI_COMM_WORLD);
-        return std::make_shared<lsgrain::LiggghtsEngine>(MPI_COMM_WORLD, o);
-    };
-    struct EndFollowers {  // however rank 0 leaves: the followers stop serving
-        ~EndFollowers()
-        {
-            int more = 0;
-            MPI_Bcast(&more, 1, MPI_INT, 0, MPI_COMM_WORLD);
-        }
-    } endFollowers;
+    lsgrain::LiggghtsEngineSeries series(MPI_COMM_WORLD, o);  // however rank 0 leaves, its destructor ends the followers
+    auto engine = [&series] { return series.next(); };
     try {
         lsgrain::Callbacks cb;
         cb.stop = [] { return gStop != 0; };

@@ -64,6 +64,24 @@ script "library lib/shapes.txt density 2700 nodes 200 law deepest kn 1e6 ks 1e6"
 check_bad "LIGGGHTS: shape index out of range" "2 atom types but the library" -in in.types -log none
 script "library lib/shapes.txt density 2700 nodes 200 law deepest kn 1e6 ks 1e6 stiffness 3" > in.unknown
 check_bad "LIGGGHTS: unknown style argument" "unknown keyword 'stiffness'" -in in.unknown -log none
+# The study (two levels of three shapes, to 2 %: each level's folder; no levels.csv, which needs the
+# critical state): lsgrain study triaxial and lsgrain-liggghts study triaxial on 2 ranks, the same bytes.
+python3 - "$src" > tiny_study.toml <<'PY'
+import re, sys
+src = sys.argv[1]
+s = open(src + "/docs/examples/study_small.toml").read().replace("../../assets", src + "/assets")
+s = re.sub(r"files = \[.*?\]", "files = [%s]" % ", ".join('"%s/assets/particles/ballast_00%d.stl"' % (src, k) for k in range(3)), s, flags=re.S)
+s = re.sub(r"(?m)^copies = .*", "copies = 8", s)
+s = re.sub(r"(?m)^axial_strain = .*", "axial_strain = 0.02", s)
+print(re.sub(r"(?m)^levels = .*", "levels = [0, 20]", s))
+PY
+mkdir -p sa sb
+(cd sa && "$cli" -j 1 study triaxial ../tiny_study.toml --out s > ../sa.log 2>&1)
+(cd sb && mpirun -np 2 "$drv" study triaxial ../tiny_study.toml --out s > ../sb.log 2>&1)
+if grep -q "lacks critical_state" sa.log && grep -q "lacks critical_state" sb.log && [ -f sb/s/A20.0/summary.json ]; then
+  diff -rq -x checkpoint.bin -x liggghts -x "*.vdb" sa/s sb/s > diff.txt && say ok "study, 2 levels: lsgrain-liggghts study triaxial writes the same level folders" ||
+    say FAIL "study: $(head -3 diff.txt | tr '\n' ' ')"
+else say FAIL "study: $(tail -2 sa.log sb.log | tr '\n' ' ')"; fi
 # docs/liggghts/in.example, as its header says to run it
 mkdir -p ex && for k in 000 001; do "$cli" mesh2vdb "$src/assets/particles/ballast_$k.stl" -o ex/ballast_$k.vdb -N 30 > /dev/null; done
 printf 'ballast_000.vdb\nballast_001.vdb\n' > ex/shapes.txt

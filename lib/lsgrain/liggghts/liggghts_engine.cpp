@@ -402,4 +402,27 @@ void LiggghtsEngine::doSave(const std::string& dir)
     for (std::size_t k = 0; k + 2 < steps.size(); ++k) std::filesystem::remove(restartPath(dir, steps[k]));
 }
 
+LiggghtsEngineSeries::~LiggghtsEngineSeries()
+{
+    int more = 0;
+    MPI_Bcast(&more, 1, MPI_INT, 0, comm_);
+}
+
+std::shared_ptr<LiggghtsEngine> LiggghtsEngineSeries::next()
+{
+    int more = 1;
+    MPI_Bcast(&more, 1, MPI_INT, 0, comm_);
+    return std::make_shared<LiggghtsEngine>(comm_, o_);
+}
+
+void LiggghtsEngineSeries::serve(MPI_Comm comm)
+{
+    for (;;) {
+        int more = 0;
+        MPI_Bcast(&more, 1, MPI_INT, 0, comm);
+        if (!more) return;
+        LiggghtsEngine(comm).serve();
+    }
+}
+
 }  // namespace lsgrain

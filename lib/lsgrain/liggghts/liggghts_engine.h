@@ -14,6 +14,7 @@
 
 #include <mpi.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -85,6 +86,21 @@ private:
     std::vector<ContactRecord> records_;
     double elastic_ = 0, time_ = 0, dt_ = 0;
     long steps_ = 0;
+};
+
+/// Engines one after another over the same ranks (a study makes one per level). Rank 0 owns the
+/// series and calls next() for each engine (which tells the other ranks); the others call
+/// serve(), which serves each engine in turn until rank 0's series ends (its destructor).
+class LiggghtsEngineSeries {
+public:
+    LiggghtsEngineSeries(MPI_Comm comm, const LiggghtsEngineOptions& options) : comm_(comm), o_(options) {}
+    ~LiggghtsEngineSeries();
+    std::shared_ptr<LiggghtsEngine> next();
+    static void serve(MPI_Comm comm);
+
+private:
+    MPI_Comm comm_;
+    LiggghtsEngineOptions o_;
 };
 
 }  // namespace lsgrain

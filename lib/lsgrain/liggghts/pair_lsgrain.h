@@ -41,7 +41,7 @@ struct LiggghtsPairSettings {
     bool setAtoms = true;
 };
 
-/// Parses the arguments; throws lsgrain::Error naming the bad or unknown keyword.
+/// Parses the arguments (liggghts/pair_settings.cpp); throws lsgrain::Error naming the bad or unknown keyword.
 LiggghtsPairSettings parsePairSettings(const std::vector<std::string>& args);
 
 /// The shape files a library file lists (one per line, relative to its folder; '#' comments).
