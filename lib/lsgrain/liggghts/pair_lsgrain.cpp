@@ -109,8 +109,8 @@ void PairLsgrain::coeff(int narg, char** arg)
 
 Body PairLsgrain::body(int i) const
 {
-    const auto* av = static_cast<const AtomVecEllipsoid*>(atom->style_match("ellipsoid"));
-    const double* q = av->bonus[atom->ellipsoid[i]].quat;
+    if (!ellipsoids_) ellipsoids_ = static_cast<const AtomVecEllipsoid*>(atom->style_match("ellipsoid"));
+    const double* q = ellipsoids_->bonus[atom->ellipsoid[i]].quat;
     Body b;
     b.shape = atom->type[i] - 1;
     b.x = Eigen::Vector3d(atom->x[i][0], atom->x[i][1], atom->x[i][2]);
@@ -146,6 +146,7 @@ void PairLsgrain::init_style()
     if (force->newton_pair) error->all(FLERR, "pair lsgrain needs 'newton off' (contact history)");
     if (comm->ghost_velocity == 0) error->all(FLERR, "pair lsgrain needs 'communicate single vel yes'");
     if (!atom->tag_enable) error->all(FLERR, "pair lsgrain needs atom IDs");
+    ellipsoids_ = static_cast<const AtomVecEllipsoid*>(atom->style_match("ellipsoid"));
     checkAtoms();
     if (modify->find_fix("contacthistory") < 0) {
         const char* a[] = {"contacthistory", "all", "contacthistory", "4", "shearx", "0", "sheary", "0", "shearz", "0", "sliding", "0"};

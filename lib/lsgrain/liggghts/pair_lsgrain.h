@@ -22,6 +22,10 @@
 
 #include "pair.h"
 
+namespace LAMMPS_NS {
+class AtomVecEllipsoid;
+}
+
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -115,6 +119,7 @@ private:
     double margin_ = 0, maxRadius_ = 0;
     std::unordered_map<std::uint64_t, CachedNodes> cache_;
     std::vector<Load> loads_;
+    mutable const LAMMPS_NS::AtomVecEllipsoid* ellipsoids_ = nullptr;  // the hybrid style's ellipsoid part (body())
     long pass_ = 0;
 };
 

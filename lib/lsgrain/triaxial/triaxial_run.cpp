@@ -188,6 +188,24 @@ void TriaxialRun::run(const Callbacks& callbacks)
     }
 }
 
+void TriaxialRun::Impl::stopIfAsked()
+{
+    if (!cb.stopping()) return;
+    checkpoint();
+    throw Interrupted("interrupted at step " + std::to_string(sim->steps()) + ": checkpoint written in " + dir + ", resume continues it");
+}
+
+void TriaxialRun::Impl::reportProgress(std::chrono::steady_clock::time_point t0, long s0)
+{
+    const long n = sim->steps();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    status.stage = st.stage, status.steps = n, status.stepsPerSecond = wall > 0 ? double(n - s0) / wall : 0;
+    const double eps1 = axialStrain();
+    status.axialStrain = eps1;
+    status.remainingSeconds = st.stage == 1 && status.stepsPerSecond > 0 ? (c.axialStrain - eps1) / (c.strainRate * sim->dt()) / status.stepsPerSecond : -1;
+    cb.report(progressOf(status, c));
+}
+
 TriaxialWallControl TriaxialRun::Impl::wallControl() const
 {
     TriaxialWallControl w;
@@ -207,11 +225,7 @@ void TriaxialRun::runSteps()
     const auto t0 = std::chrono::steady_clock::now();
     const long s0 = m.sim->steps();
     while (m.st.stage < 2) {
-        if (m.cb.stopping()) {
-            m.checkpoint();
-            throw Interrupted("interrupted at step " + std::to_string(m.sim->steps()) + ": checkpoint written in " + m.dir +
-                              ", resume continues it");
-        }
+        m.stopIfAsked();
         Simulation& sim = *m.sim;
         const double dt = sim.dt();  // set when the forces were first computed
         if (m.st.stage == 0) {
@@ -240,16 +254,7 @@ void TriaxialRun::runSteps()
         }
         if (n % m.c.checkpointEvery == 0 || m.st.stage == 2) m.checkpoint();
         m.status.stage = m.st.stage, m.status.steps = n;
-        if (m.cb.progress && n % 100 == 0) {
-            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            m.status.stage = m.st.stage, m.status.steps = n, m.status.stepsPerSecond = wall > 0 ? double(n - s0) / wall : 0;
-            const double eps1 = m.st.stage == 1 ? (m.st.H0 - m.box().z()) / m.st.H0 : 0;
-            m.status.axialStrain = eps1;
-            m.status.remainingSeconds = m.st.stage == 1 && m.status.stepsPerSecond > 0
-                                            ? (m.c.axialStrain - eps1) / (m.c.strainRate * dt) / m.status.stepsPerSecond
-                                            : -1;
-            m.cb.report(progressOf(m.status, m.c));
-        }
+        if (m.cb.progress && n % 100 == 0) m.reportProgress(t0, s0);
     }
     m.status.stage = 2;
     m.writeSummary();
@@ -265,11 +270,7 @@ void TriaxialRun::runEngineSteps()
     const long s0 = m.sim->steps();
     auto due = [](long n, long every) { return every > 0 && n % every == 0; };
     while (m.st.stage < 2) {
-        if (m.cb.stopping()) {
-            m.checkpoint();
-            throw Interrupted("interrupted at step " + std::to_string(m.sim->steps()) + ": checkpoint written in " + m.dir +
-                              ", resume continues it");
-        }
+        m.stopIfAsked();
         Simulation& sim = *m.sim;
         const long n0 = sim.steps();
         long chunk = 100 - n0 % 100;
@@ -305,16 +306,7 @@ void TriaxialRun::runEngineSteps()
         }
         if (due(n, m.c.checkpointEvery) || m.st.stage == 2) m.checkpoint();
         m.status.stage = m.st.stage, m.status.steps = n;
-        if (m.cb.progress && n % 100 == 0) {
-            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            m.status.stepsPerSecond = wall > 0 ? double(n - s0) / wall : 0;
-            const double eps1 = m.axialStrain();
-            m.status.axialStrain = eps1;
-            m.status.remainingSeconds = m.st.stage == 1 && m.status.stepsPerSecond > 0
-                                            ? (m.c.axialStrain - eps1) / (m.c.strainRate * sim.dt()) / m.status.stepsPerSecond
-                                            : -1;
-            m.cb.report(progressOf(m.status, m.c));
-        }
+        if (m.cb.progress && n % 100 == 0) m.reportProgress(t0, s0);
     }
     m.status.stage = 2;
     m.writeSummary();

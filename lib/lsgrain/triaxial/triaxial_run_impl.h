@@ -10,6 +10,7 @@
 #include "lsgrain/triaxial/triaxial_run.h"
 
 #include <Eigen/Core>
+#include <chrono>
 #include <cmath>
 #include <istream>
 #include <memory>
@@ -83,6 +84,8 @@ struct TriaxialRun::Impl {
     bool compressed() const;
     void startShear();
     TriaxialWallControl wallControl() const;  // for an engine (triaxial_engine.h)
+    void stopIfAsked();                         // a stop: checkpoint, then Interrupted
+    void reportProgress(std::chrono::steady_clock::time_point t0, long steps0);
     double axialStrain() const { return st.stage >= 1 && st.H0 > 0 ? (st.H0 - box().z()) / st.H0 : 0; }
 };
 
