@@ -14,6 +14,14 @@ option(LSGRAIN_BUILD_APPS "Build the lsgrain command-line tool" ON)
 option(LSGRAIN_BUILD_PYTHON "Build the Python module (pybind11)" ON)
 option(LSGRAIN_BUILD_FUZZERS "Build the libFuzzer targets (clang; scripts/sanitize.sh)" OFF)
 option(LSGRAIN_WITH_LIGGGHTS "Build lsgrain-liggghts where LIGGGHTS and MPI are installed (docs/scale-out.md)" ON)
+# Unity build: sources compiled in batches of 8, so OpenVDB's headers (~6 s each time at -O3) are
+# parsed once a batch, not once a file: the lsgrain command builds in ~3.3 min instead of ~7.5 on
+# 2 cores (README). -DLSGRAIN_UNITY_BUILD=OFF compiles file by file (quicker rebuilds of one file).
+option(LSGRAIN_UNITY_BUILD "Compile sources in batches (CMake unity build)" ON)
+if(LSGRAIN_UNITY_BUILD AND NOT DEFINED CMAKE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
 
 # Debian ships OpenVDB's find module here (it needs boost-iostreams and Imath).
 find_path(LSGRAIN_OPENVDB_MODULE_DIR FindOpenVDB.cmake

@@ -1,3 +1,5 @@
+# File by file: each test file keeps its own helpers (scratch folders, meshes) in an anonymous namespace.
+set(CMAKE_UNITY_BUILD OFF)
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 

@@ -94,6 +94,23 @@ TEST_CASE("study: two levels end to end, the table is each level's own summaries
     CHECK(readAll(d / "out" / "levels.csv") == csv);
 }
 
+TEST_CASE("study: a reused abrasion folder gives the same level as the study that abraded it", "[study][triaxial]")
+{
+    const fs::path d = scratch("reuse");
+    const auto first = readTriaxialStudyConfig(tinyConfig(d, "[study]\nlevels = [0, 20]\n").string());
+    const auto whole = runTriaxialStudy(first, (d / "whole").string(), false);
+    // A new folder (not made yet), one level, the first study's abrasion: nothing is abraded again.
+    const auto cfg = readTriaxialStudyConfig(tinyConfig(d, "[study]\nlevels = [20]\nabrasion = \"whole/abrasion\"\n").string());
+    const auto r = runTriaxialStudy(cfg, (d / "reused" / "deeper").string(), false);
+    CHECK(!fs::exists(d / "reused" / "deeper" / "abrasion"));
+    const nlohmann::json a = nlohmann::json::parse(readAll(d / "whole" / "levels.json"));
+    const nlohmann::json b = nlohmann::json::parse(readAll(d / "reused" / "deeper" / "levels.json"));
+    REQUIRE(b.size() == 1);
+    // The same grids, seed and protocol: the same run (deterministic), so the rows are equal.
+    CHECK(b[0] == a[1]);
+    CHECK(readAll(d / "reused" / "deeper" / "A20.0" / "timeseries.csv") == readAll(d / "whole" / "A20.0" / "timeseries.csv"));
+}
+
 TEST_CASE("study: stopped in the second level and resumed, the table equals an uninterrupted study's", "[study][triaxial]")
 {
     const fs::path d = scratch("resume");

@@ -2,6 +2,7 @@
 // "Colorize curvature (APSS)" run by meshlabserver on the same file in the same invocation when
 // meshlabserver and xvfb-run are installed (its time includes start-up, load and save).
 #include "commands.h"
+#include "terminal.h"
 
 #include "lsgrain/asperity/apss_curvature.h"
 #include "lsgrain/error.h"
@@ -17,11 +18,6 @@
 
 namespace lsgrain::cli {
 namespace {
-
-double since(std::chrono::steady_clock::time_point t0)
-{
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 const char* kMlx = R"MLX(<!DOCTYPE FilterScript>
 <FilterScript>
@@ -60,17 +56,17 @@ void addAsperityBench(CLI::App& bench)
         for (const auto& f : *inputs) {
             auto t0 = std::chrono::steady_clock::now();
             const LoadedMesh lm = loadMesh(f);
-            const double tLoad = since(t0);
+            const double tLoad = secondsSince(t0);
             t0 = std::chrono::steady_clock::now();
             const ApssCurvatures c = apssCurvatures(lm.mesh);
-            const double tApss = since(t0);
+            const double tApss = secondsSince(t0);
             double tMl = 0;
             if (meshlab) {
                 const std::string cmdline = "cd '" + tmp.string() + "' && xvfb-run -a meshlabserver -i '" +
                                             std::filesystem::absolute(f).string() + "' -o out.ply -m vq -s apss.mlx >/dev/null 2>&1";
                 t0 = std::chrono::steady_clock::now();
                 if (std::system(cmdline.c_str()) != 0) std::fprintf(stderr, "lsgrain: warning: meshlabserver failed on %s\n", f.c_str());
-                tMl = since(t0);
+                tMl = secondsSince(t0);
             }
             std::printf("%-24s %9zu %9.3f %8.3f %10.3f %7.2fx   (concave fraction %.3f)\n",
                         std::filesystem::path(f).filename().c_str(), lm.mesh.triangles.size(), tLoad, tApss, tMl,

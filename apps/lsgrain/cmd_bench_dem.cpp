@@ -5,6 +5,7 @@
 // kn = ks = 4e6 N/m, mu = 0.5, local damping 0.2, dt = 0.2 sqrt(m/kn)). Our contact law is the
 // linear one on the deepest node (`deepest`), the analogue of YADE's ScGeom + CundallStrack.
 #include "commands.h"
+#include "terminal.h"
 
 #include "lsgrain/dem/body_states.h"
 #include "lsgrain/dem/simulation.h"
@@ -25,11 +26,6 @@
 
 namespace lsgrain::cli {
 namespace {
-
-double since(std::chrono::steady_clock::time_point t0)
-{
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 double peakRssMb()
 {
@@ -84,7 +80,7 @@ void benchDem(const Options& o)
     const Mesh mesh = superellipsoidMesh(0.5 * D * Eigen::Vector3d(1, 0.8, 0.6), 0.5, 0.5, 400);
     const auto grid = levelSetFromMesh(mesh, D / 50, 3);
     auto shape = std::make_shared<const Shape>(Shape::fromLevelSet(*grid, {2650, o.nodes, 1}));
-    const double tShape = since(t0), rssShape = currentRssMb();
+    const double tShape = secondsSince(t0), rssShape = currentRssMb();
     LinearLawParams p;
     p.mode = o.mode == "node" ? LinearLawParams::Mode::node : o.mode == "traction" ? LinearLawParams::Mode::traction
                                                                                     : LinearLawParams::Mode::deepest;
@@ -124,7 +120,7 @@ void benchDem(const Options& o)
     double samples = 0, builds = 0;
     t0 = std::chrono::steady_clock::now();
     for (int k = 0; k < o.steps; ++k) sim.step(), samples += double(sim.nodeSamples()), builds += double(sim.nodeListBuilds());
-    const double tRun = since(t0);
+    const double tRun = secondsSince(t0);
     int pp = 0, pw = 0, oneSided = 0, shallow = 0;
     double ov = 0, ovMax = 0;
     for (const auto& c : sim.contacts()) {

@@ -5,6 +5,7 @@
 #include "lsgrain/progress.h"
 
 #include <atomic>
+#include <chrono>
 #include <string>
 
 namespace lsgrain::cli {
@@ -15,6 +16,12 @@ bool interrupted();
 void throwIfInterrupted();
 
 void printWarning(const std::string& msg);
+
+/// Wall seconds since t0 (benchmarks).
+inline double secondsSince(std::chrono::steady_clock::time_point t0)
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
 
 class ProgressLine {
 public:

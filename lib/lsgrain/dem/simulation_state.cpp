@@ -58,7 +58,7 @@ struct In {
     }
 };
 
-bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
+bool finiteVector(const Eigen::Vector3d& v) { return v.allFinite(); }
 bool unit(const Eigen::Quaterniond& q) { return q.coeffs().allFinite() && std::abs(q.norm() - 1) <= 1e-6; }
 // A bool read as bytes: only 0 and 1 are values (anything else is undefined behaviour to use).
 bool validBool(const bool& b)
@@ -161,28 +161,28 @@ void Simulation::load(std::istream& is)
         if (dt == 0) dt = 2 / wMax;
     }
     for (const Body& b : bodies_)
-        if (!finite(b.x) || !finite(b.v) || !finite(b.w) || !unit(b.q) || b.x.norm() > far || b.v.norm() * dt > rMax ||
+        if (!finiteVector(b.x) || !finiteVector(b.v) || !finiteVector(b.w) || !unit(b.q) || b.x.norm() > far || b.v.norm() * dt > rMax ||
             b.w.norm() * dt > 1)
             corrupt("a body's state");
     for (const Wall& w : walls_)
-        if (!finite(w.point) || !finite(w.velocity) || !finite(w.normal) || std::abs(w.normal.norm() - 1) > 1e-9 ||
+        if (!finiteVector(w.point) || !finiteVector(w.velocity) || !finiteVector(w.normal) || std::abs(w.normal.norm() - 1) > 1e-9 ||
             !(w.friction >= 0 && std::isfinite(w.friction)) || !(w.area >= 0 && std::isfinite(w.area)) || w.point.norm() > far ||
             w.velocity.norm() * dt > rMax)
             corrupt("a wall");
     for (const auto& x : broad_.buildPositions())
-        if (!finite(x)) corrupt("broad phase");
+        if (!finiteVector(x)) corrupt("broad phase");
     for (const auto& [a, b] : broad_.pairs())
         if (a < 0 || a >= b || b >= nb) corrupt("broad-phase pair list");
     if (forcesValid_ && (F_.size() != bodies_.size() || T_.size() != bodies_.size() || stiffness_.size() != bodies_.size()))
         corrupt("force lists");
     for (std::size_t k = 0; forcesValid_ && k < bodies_.size(); ++k) {  // nor pushing one that far
         const Shape& sh = shape(bodies_[k].shape);
-        if (!finite(F_[k]) || !finite(T_[k]) || !(stiffness_[k] >= 0 && std::isfinite(stiffness_[k])) ||
+        if (!finiteVector(F_[k]) || !finiteVector(T_[k]) || !(stiffness_[k] >= 0 && std::isfinite(stiffness_[k])) ||
             F_[k].norm() * dt * dt > sh.mass() * rMax || T_[k].norm() * dt * dt > sh.principalInertia().minCoeff())
             corrupt("forces");
     }
     for (const Wall& w : walls_)
-        if (!finite(w.force) || !(w.stiffness >= 0 && std::isfinite(w.stiffness)) || w.contacts < 0) corrupt("a wall's forces");
+        if (!finiteVector(w.force) || !(w.stiffness >= 0 && std::isfinite(w.stiffness)) || w.contacts < 0) corrupt("a wall's forces");
     for (const ContactRecord& r : records_)
         if (r.a < 0 || r.a >= nb || r.b >= nb || wallOfSide(r.b) >= nw || !validBool(r.sliding)) corrupt("contact records");
     for (std::size_t k = 0; k < contacts_.size(); ++k) {
@@ -194,8 +194,8 @@ void Simulation::load(std::istream& is)
             if (m.index >= nodesA) corrupt("a contact's node list");
         for (const NearNode& m : c.nearB)
             if (m.index >= nodesB) corrupt("a contact's node list");
-        if ((c.nearValid && (!finite(c.xa0) || !finite(c.xb0) || !unit(c.qa0) || (!isWallSide(c.b) && !unit(c.qb0)))) ||
-            !finite(c.history.shear) || !validBool(c.history.sliding))
+        if ((c.nearValid && (!finiteVector(c.xa0) || !finiteVector(c.xb0) || !unit(c.qa0) || (!isWallSide(c.b) && !unit(c.qb0)))) ||
+            !finiteVector(c.history.shear) || !validBool(c.history.sliding))
             corrupt("a contact's history");
     }
 }

@@ -24,7 +24,7 @@ using namespace LAMMPS_NS::FixConst;
 namespace lsgrain {
 namespace {
 
-constexpr int kHistory = 4;  // shear x y z (N, on the body), sliding
+constexpr int kWallHistory = 4;  // shear x y z (N, on the body), sliding
 constexpr std::size_t kEntry = 6;  // a wall contact for the sums: tag, wall, force x y z, stiffness
 
 double number(LAMMPS_NS::Error* error, const char* s, const char* what)
@@ -83,7 +83,7 @@ FixLsgrainWalls::FixLsgrainWalls(LAMMPS* l, int narg, char** arg) : Fix(l, narg,
         }
     }
     if (walls_.empty()) error->all(FLERR, "fix lsgrain/walls: no 'plane'");
-    width_ = kHistory * int(walls_.size());
+    width_ = kWallHistory * int(walls_.size());
     vector_flag = 1, size_vector = 5 * int(walls_.size()), global_freq = 1, extvector = 0;
     restart_global = 1, restart_peratom = 1;
     grow_arrays(atom->nmax);
@@ -152,10 +152,10 @@ void FixLsgrainWalls::contacts(bool setup)
         const Pose pa{A.q.toRotationMatrix(), A.x};
         for (int w = 0; w < nw; ++w) {
             const Wall& wall = walls_[std::size_t(w)];
-            double* h = &history_[i][kHistory * w];
+            double* h = &history_[i][kWallHistory * w];
             const std::uint64_t key = (std::uint64_t(std::uint32_t(atom->tag[i])) << 8) | std::uint64_t(w);
             if (wall.normal.dot(A.x - wall.point) >= s.boundingRadius()) {  // no node can reach the plane
-                for (int k = 0; k < kHistory; ++k) h[k] = 0;
+                for (int k = 0; k < kWallHistory; ++k) h[k] = 0;
                 cache_.erase(key);
                 continue;
             }

@@ -26,7 +26,7 @@ using namespace LAMMPS_NS;
 namespace lsgrain {
 namespace {
 
-constexpr int kHistory = 4;       // shear x y z (N, on the lower tag), sliding (0 | 1)
+constexpr int kPairHistory = 4;       // shear x y z (N, on the lower tag), sliding (0 | 1)
 constexpr double kMaxOverlap = 0.25;  // blow-up: overlap / smaller bounding radius (SimulationOptions)
 
 // Loaded once per rank: pair_style re-definitions and read_restart reuse them.
@@ -159,7 +159,7 @@ void PairLsgrain::init_style()
     neighbor->requests[r]->id = 1;
     neighbor->requests[r]->half = 0;
     neighbor->requests[r]->granhistory = 1;
-    neighbor->requests[r]->dnum = kHistory;
+    neighbor->requests[r]->dnum = kPairHistory;
 }
 
 void PairLsgrain::init_list(int id, NeighList* l)
@@ -198,12 +198,12 @@ void PairLsgrain::compute(int eflag, int vflag)
             const int j = jl[jj] & NEIGHMASK;
             // The lower tag is the first body: both ranks of a pair across a boundary do the same arithmetic.
             const int a = tag[i] < tag[j] ? i : j, b = a == i ? j : i;
-            double* h = &hist[i][kHistory * jj];
+            double* h = &hist[i][kPairHistory * jj];
             const Shape &sa = shapeOfType(atom->type[a]), &sb = shapeOfType(atom->type[b]);
             const Body A = body(a), B = body(b);
             if ((A.x - B.x).norm() >= sa.boundingRadius() + sb.boundingRadius()) {
                 touch[i][jj] = 0;
-                std::fill(h, h + kHistory, 0.0);
+                std::fill(h, h + kPairHistory, 0.0);
                 continue;
             }
             CachedNodes& cached = cache_[(std::uint64_t(std::uint32_t(tag[a])) << 32) | std::uint32_t(tag[b])];

@@ -122,7 +122,10 @@ TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& c, const std::st
             ao.load.units = parseLengthUnit(c.triaxial.units);
             abradeFiles(inputs, abrasionDir, ao, cb);
         }
-        if (!started) writeTextFile(settingsPath, settings.dump(1) + "\n");
+        if (!started) {
+            fs::create_directories(dir);  // a reused abrasion folder: nothing has made it yet
+            writeTextFile(settingsPath, settings.dump(1) + "\n");
+        }
     } catch (...) {
         if (madeDir) fs::remove_all(dir, ec);  // nothing of a study that never started
         throw;
