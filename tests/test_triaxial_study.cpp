@@ -13,6 +13,9 @@
 #include <algorithm>
 #include <fstream>
 #include <map>
+#include <mutex>
+#include <set>
+#include <atomic>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -111,6 +114,45 @@ TEST_CASE("study: a reused abrasion folder gives the same level as the study tha
     CHECK(readAll(d / "reused" / "deeper" / "A20.0" / "timeseries.csv") == readAll(d / "whole" / "A20.0" / "timeseries.csv"));
 }
 
+TEST_CASE("study: levels side by side give the same files as levels in turn, also stopped and resumed", "[study][triaxial]")
+{
+    const fs::path d = scratch("side-by-side");
+    const auto inTurn = readTriaxialStudyConfig(tinyConfig(d, "[study]\nlevels = [0, 20]\n").string());
+    runTriaxialStudy(inTurn, (d / "turn").string(), false);
+    const auto cfg = readTriaxialStudyConfig(tinyConfig(d, "[study]\nlevels = [0, 20]\nlevels_at_once = 2\n").string());
+    REQUIRE(cfg.levelsAtOnce == 2);
+    auto sameAsInTurn = [&](const fs::path& out) {
+        // Each level is deterministic whatever its thread count: the bytes agree.
+        CHECK(readAll(out / "levels.csv") == readAll(d / "turn" / "levels.csv"));
+        for (const char* level : {"A00.0", "A20.0"})
+            CHECK(readAll(out / level / "timeseries.csv") == readAll(d / "turn" / level / "timeseries.csv"));
+    };
+    std::mutex m;
+    std::set<std::string> running;  // levels seen in progress at once
+    std::size_t most = 0;
+    Callbacks watch;
+    watch.progress = [&](const Progress& p) {
+        std::lock_guard<std::mutex> lock(m);
+        if (p.stage == "compression" || p.stage == "shear") running.insert(p.item);
+        if (p.stage == "analysis") running.erase(p.item);
+        most = std::max(most, running.size());
+    };
+    runTriaxialStudy(cfg, (d / "side").string(), false, watch);
+    CHECK(most == 2);  // both levels were running at one time
+    sameAsInTurn(d / "side");
+    // Stopped while both run (the stop is polled from both threads), then resumed side by side.
+    std::atomic<int> polls{0};
+    std::atomic<bool> inLevels{false};  // not during the abrasion, which polls too
+    Callbacks cut;
+    cut.progress = [&](const Progress& p) { inLevels = inLevels || p.stage == "compression"; };
+    cut.stop = [&] { return inLevels && ++polls > 200; };
+    REQUIRE_THROWS_AS(runTriaxialStudy(cfg, (d / "cut").string(), false, cut), Interrupted);
+    CHECK(fs::exists(d / "cut" / "A00.0" / "checkpoint.bin"));
+    CHECK(!fs::exists(d / "cut" / "levels.csv"));
+    runTriaxialStudy(cfg, (d / "cut").string(), true);
+    sameAsInTurn(d / "cut");
+}
+
 TEST_CASE("study: stopped in the second level and resumed, the table equals an uninterrupted study's", "[study][triaxial]")
 {
     const fs::path d = scratch("resume");
@@ -157,6 +199,9 @@ TEST_CASE("study: bad configs are one clear error and write nothing", "[study][t
     REQUIRE_THROWS_WITH(readTriaxialStudyConfig(c.string()), Contains("study.toml: study.levels: abrasion level 120 % is outside [0, 100)"));
     REQUIRE_THROWS_WITH(readTriaxialStudyConfig(tinyConfig(d, "[study]\nlevels = [0, 5, 5.01]\n").string()), Contains("both named A05.0"));
     REQUIRE_THROWS_WITH(readTriaxialStudyConfig(tinyConfig(d, "[study]\nlevel = [0, 5]\n").string()), Contains("study.level: unknown key"));
+    for (const char* bad : {"0", "2.5", "\"two\"", "100"})
+        REQUIRE_THROWS_WITH(readTriaxialStudyConfig(tinyConfig(d, std::string("[study]\nlevels_at_once = ") + bad + "\n").string()),
+                            Contains("study.levels_at_once: must be an integer in [1, 64]"));
     REQUIRE_THROWS_WITH(readTriaxialStudyConfig(tinyConfig(d, "[study]\nabrasion = \"nowhere\"\n").string()),
                         Contains("study.abrasion:") && Contains("nowhere is not a folder"));
     // An abrasion folder that lacks a level the study asks for.
@@ -181,6 +226,7 @@ TEST_CASE("study: the example configs parse with the levels and sizes they state
     CHECK(small.levelsPct == std::vector<double>{0, 20, 30});
     CHECK(small.triaxial.files.size() == 12);
     CHECK(small.triaxial.copies == 4);
+    CHECK(small.levelsAtOnce == 3);
     const auto big = readTriaxialStudyConfig(ex + "study_1000.toml");
     CHECK(big.levelsPct == std::vector<double>{0, 2.5, 5, 10, 20, 30});
     CHECK(big.triaxial.count == 1000);

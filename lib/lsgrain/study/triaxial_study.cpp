@@ -8,11 +8,15 @@
 #include "lsgrain/triaxial/triaxial_run.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <nlohmann/json.hpp>
+#include <tbb/task_arena.h>
+#include <thread>
 
 namespace fs = std::filesystem;
 
@@ -64,6 +68,41 @@ nlohmann::json settingsJson(const TriaxialStudyConfig& c, const std::string& abr
             {"critical_state", "mean over eps1 >= 0.4"}};
 }
 
+/// Levels side by side: `atOnce` threads take the pending levels in turn, each in a task arena of
+/// its share of the threads. A failing level stops the others (they write their checkpoints); the
+/// first real error is rethrown, else the first Interrupted. Callbacks must be thread-safe.
+void runLevelsSideBySide(const std::vector<std::size_t>& pending, int atOnce, const std::function<bool()>& stop,
+                         const std::function<void(std::size_t, const std::function<bool()>&)>& runLevel)
+{
+    const int threads = std::max(1, tbb::this_task_arena::max_concurrency());
+    std::atomic<std::size_t> next{0};
+    std::atomic<bool> failed{false};
+    std::mutex m;
+    std::exception_ptr error, interrupted;
+    const std::function<bool()> stopAll = [&] { return failed.load() || (stop && stop()); };
+    auto worker = [&](int w) {
+        tbb::task_arena arena(std::max(1, threads / atOnce + (w < threads % atOnce ? 1 : 0)));
+        for (std::size_t k = next++; k < pending.size() && !failed.load(); k = next++) {
+            try {
+                arena.execute([&] { runLevel(pending[k], stopAll); });
+            } catch (const Interrupted&) {
+                std::lock_guard<std::mutex> lock(m);
+                if (!interrupted) interrupted = std::current_exception();
+                failed = true;
+            } catch (...) {
+                std::lock_guard<std::mutex> lock(m);
+                if (!error) error = std::current_exception();
+                failed = true;
+            }
+        }
+    };
+    std::vector<std::thread> pool;
+    for (int w = 0; w < atOnce; ++w) pool.emplace_back(worker, w);
+    for (auto& t : pool) t.join();
+    if (error) std::rethrow_exception(error);
+    if (interrupted) std::rethrow_exception(interrupted);
+}
+
 }  // namespace
 
 TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& c, const std::string& dir, bool resume, const Callbacks& cb,
@@ -100,10 +139,16 @@ TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& c, const std::st
     const bool madeDir = !fs::exists(dir, ec);
     const auto t0 = std::chrono::steady_clock::now();
     const int levels = int(c.levelsPct.size());
+    std::vector<double> fraction(std::size_t(levels), 0.0);  // of each level done: the study's progress
+    std::mutex reportMutex;                                   // levels side by side report from their threads
     auto report = [&](int i, const std::string& stage, double eps1, double levelFraction) {
         if (!cb.progress) return;
+        std::lock_guard<std::mutex> lock(reportMutex);
+        fraction[std::size_t(i)] = levelFraction;
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        Progress p{stage, levelName(c.levelsPct[std::size_t(i)]), double(i) + levelFraction, double(levels), "levels", -1, ""};
+        double done = 0;
+        for (double f : fraction) done += f;
+        Progress p{stage, levelName(c.levelsPct[std::size_t(i)]), done, double(levels), "levels", -1, ""};
         if (p.done > 0.02) p.remainingSeconds = elapsed / p.done * (p.total - p.done);
         char buf[200], left[48] = "";
         if (p.remainingSeconds >= 0) std::snprintf(left, sizeof left, ", study %.0f min left", p.remainingSeconds / 60);
@@ -134,35 +179,57 @@ TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& c, const std::st
 
     TriaxialStudyResult result;
     result.dir = dir;
-    for (std::size_t i = 0; i < c.levelsPct.size(); ++i) {
+    // One level: its run (resumed from its checkpoint where it has one), then its analysis.
+    auto runLevel = [&](std::size_t i, const std::function<bool()>& stop) {
         const double level = c.levelsPct[i];
         const std::string runDir = dir + "/" + levelName(level);
-        if (!levelFinished(runDir)) {
-            TriaxialConfig tc = c.triaxial;
-            tc.files = shapes;
-            tc.grid = levelName(level);
-            const bool hasCheckpoint = fs::exists(runDir + "/checkpoint.bin", ec);
-            if (!hasCheckpoint) fs::remove_all(runDir, ec);  // a level stopped before its first checkpoint starts again
-            Callbacks levelCb = cb.within(levelName(level));
-            TriaxialSetup setup;
-            if (engine) setup.engine = engine();
-            TriaxialRun run(tc, runDir, hasCheckpoint, levelCb, setup);
-            levelCb.progress = [&](const Progress&) {
-                const TriaxialStatus& s = run.status();
-                const double f = s.stage == 0 ? 0.1 * std::min(1.0, double(s.steps) / double(tc.maxCompressionSteps))
-                                              : 0.1 + 0.9 * std::min(1.0, s.axialStrain / tc.axialStrain);
-                report(int(i), s.stage == 0 ? "compression" : "shear", s.axialStrain, f);
-            };
-            try {
-                run.run(levelCb);
-            } catch (const Interrupted&) {
-                throw Interrupted("interrupted in level " + levelName(level) + " at step " + std::to_string(run.status().steps) +
-                                  ": checkpoint written, resume continues the study");
-            }
-            report(int(i), "analysis", tc.axialStrain, 1.0);
-            analyzeRun(runDir, {}, cb.within(levelName(level)));
+        TriaxialConfig tc = c.triaxial;
+        tc.files = shapes;
+        tc.grid = levelName(level);
+        std::error_code e;
+        const bool hasCheckpoint = fs::exists(runDir + "/checkpoint.bin", e);
+        if (!hasCheckpoint) fs::remove_all(runDir, e);  // a level stopped before its first checkpoint starts again
+        Callbacks levelCb = cb.within(levelName(level));
+        levelCb.stop = stop;
+        TriaxialSetup setup;
+        if (engine) setup.engine = engine();
+        TriaxialRun run(tc, runDir, hasCheckpoint, levelCb, setup);
+        levelCb.progress = [&](const Progress&) {
+            const TriaxialStatus& st = run.status();
+            const double f = st.stage == 0 ? 0.1 * std::min(1.0, double(st.steps) / double(tc.maxCompressionSteps))
+                                           : 0.1 + 0.9 * std::min(1.0, st.axialStrain / tc.axialStrain);
+            report(int(i), st.stage == 0 ? "compression" : "shear", st.axialStrain, f);
+        };
+        try {
+            run.run(levelCb);
+        } catch (const Interrupted&) {
+            throw Interrupted("interrupted in level " + levelName(level) + " at step " + std::to_string(run.status().steps) +
+                              ": checkpoint written, resume continues the study");
         }
+        report(int(i), "analysis", tc.axialStrain, 1.0);
+        Callbacks analysisCb = cb.within(levelName(level));
+        analysisCb.stop = stop;
+        analyzeRun(runDir, {}, analysisCb);
         cb.done(levelName(level));
+    };
+    std::vector<std::size_t> pending;
+    for (std::size_t i = 0; i < c.levelsPct.size(); ++i) {
+        if (!levelFinished(dir + "/" + levelName(c.levelsPct[i]))) {
+            pending.push_back(i);
+        } else {
+            fraction[i] = 1.0;
+            cb.done(levelName(c.levelsPct[i]));
+        }
+    }
+    int atOnce = std::min(c.levelsAtOnce, int(pending.size()));
+    if (atOnce > 1 && engine) {
+        if (cb.warn) cb.warn(c.triaxial.path + ": study.levels_at_once ignored: an external engine (LIGGGHTS) runs the levels in turn");
+        atOnce = 1;
+    }
+    if (atOnce <= 1) {
+        for (std::size_t i : pending) runLevel(i, cb.stop);
+    } else {
+        runLevelsSideBySide(pending, atOnce, cb.stop, runLevel);
     }
     for (double level : c.levelsPct) {
         const ShapeSetStats st = shapeSetStats(shapes, levelName(level), c.triaxial.density);

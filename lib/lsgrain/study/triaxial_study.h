@@ -3,7 +3,9 @@
 // reused), then each level runs the same triaxial test (same seed, count and protocol, the shapes
 // being that level's grids) in its own run folder DIR/A20.0/ and is analysed (analyzeRun), and
 // the levels are joined in DIR/levels.csv and levels.json (level_table.h). DIR/study.json holds
-// the settings. Levels run one after another, each on every thread (docs/study_triaxial.md).
+// the settings. Levels run one after another, each on every thread, or `levels_at_once` side by
+// side, the threads shared (quicker for small specimens; the same results: docs/study_triaxial.md);
+// callbacks are then called from several threads and must be thread-safe.
 // Resume: finished levels are kept, a level with a checkpoint resumes bit-identically, the
 // abrasion is not redone. Every check of the config, the shape folder or the reused abrasion
 // folder runs before anything is written. Progress (progress.h): stage "abrasion" per shape file,

@@ -61,6 +61,10 @@ TriaxialStudyConfig readTriaxialStudyConfig(const std::string& path)
             const auto d = v.value<std::int64_t>();
             if (!d || !v.is_integer() || *d < 1 || *d > 1000) throw fail(key, "must be an integer in [1, 1000]");
             s.flow.redistanceEvery = int(*d);
+        } else if (key == "levels_at_once") {
+            const auto d = v.value<std::int64_t>();
+            if (!d || !v.is_integer() || *d < 1 || *d > 64) throw fail(key, "must be an integer in [1, 64]");
+            s.levelsAtOnce = int(*d);
         } else {
             throw fail(key, "unknown key");
         }

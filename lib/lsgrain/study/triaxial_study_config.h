@@ -4,6 +4,9 @@
 //   abrasion  = "abraded"                 optional: an `lsgrain abrade` output folder to reuse
 //                                         (relative to the config; every level's grid must be there)
 //   cfl, redistance_every                 optional Firey-flow settings (abrasion.md), when abrading here
+//   levels_at_once = 2                    optional: levels run side by side, the threads shared
+//                                         (default 1: in turn, each on every thread; faster for small
+//                                         specimens, docs/study_triaxial.md); results do not change
 // Errors: lsgrain::Error "FILE: study.KEY: problem".
 #pragma once
 #include "lsgrain/abrasion/abrade_levels.h"
@@ -19,6 +22,7 @@ struct TriaxialStudyConfig {
     std::vector<double> levelsPct{0, 2.5, 5, 10, 20, 30}; ///< A_l, %
     std::string abrasionDir;                              ///< "" = abrade the [shapes] set in the study folder
     FireyOptions flow;                                    ///< when abrading here
+    int levelsAtOnce = 1;                                 ///< levels side by side (threads shared)
 };
 
 /// Throws lsgrain::Error unless each level lies in [0, 100), they increase strictly and their
