@@ -142,12 +142,18 @@ TEST_CASE("study: levels side by side give the same files as levels in turn, als
     sameAsInTurn(d / "side");
     // Stopped while both run (the stop is polled from both threads), then resumed side by side.
     std::atomic<int> polls{0};
-    std::atomic<bool> inLevels{false};  // not during the abrasion, which polls too
+    std::atomic<bool> bothRunning{false};  // not in the abrasion nor while a level is still placing
+    std::set<std::string> compressing;
     Callbacks cut;
-    cut.progress = [&](const Progress& p) { inLevels = inLevels || p.stage == "compression"; };
-    cut.stop = [&] { return inLevels && ++polls > 200; };
+    cut.progress = [&](const Progress& p) {
+        std::lock_guard<std::mutex> lock(m);
+        if (p.stage == "compression") compressing.insert(p.item);
+        bothRunning = compressing.size() == 2;
+    };
+    cut.stop = [&] { return bothRunning && ++polls > 200; };
     REQUIRE_THROWS_AS(runTriaxialStudy(cfg, (d / "cut").string(), false, cut), Interrupted);
-    CHECK(fs::exists(d / "cut" / "A00.0" / "checkpoint.bin"));
+    CHECK(fs::exists(d / "cut" / "A00.0" / "checkpoint.bin"));  // each level wrote its checkpoint
+    CHECK(fs::exists(d / "cut" / "A20.0" / "checkpoint.bin"));
     CHECK(!fs::exists(d / "cut" / "levels.csv"));
     runTriaxialStudy(cfg, (d / "cut").string(), true);
     sameAsInTurn(d / "cut");
