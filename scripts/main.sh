@@ -4,7 +4,7 @@
 # shape study on them (indices and APSS asperity radii per level, figures, report), and run the
 # paper's study small: a 48-particle LS-DEM triaxial test and its micromechanics at 0, 20 and 30 %
 # abrasion, and the comparison figures (docs/examples/study_small.toml).
-# Results go to ${1:-out}/ (on 2 cores: the build ~3.3 min, the work ~4 min; README). Each part's
+# Results go to ${1:-out}/ (on 2 cores: the build ~2.6 min, the work ~3.9 min; README). Each part's
 # time is printed at the end.
 set -euo pipefail
 cd "$(dirname "$0")/.."
