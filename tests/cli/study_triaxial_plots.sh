@@ -2,7 +2,8 @@
 # lsgrain study triaxial on a tiny two-level study (levels 0 and 20 %, 2 synthetic shapes x 4 copies,
 # as tinyConfig in tests/test_triaxial_study.cpp), then scripts/plot_study_triaxial.py --dump: every
 # PNG exists with the pixel size dumped (read from its header), every level is named in the legend
-# of each per-level figure, fig13 draws the fresh and the 20 % specimen, report.md links every figure.
+# of each per-level figure, fig13 draws the fresh and the 20 % specimen, report.md links every figure;
+# scripts/compare_studies.py prints every level of two studies with levels.csv's values.
 # Exit 77 (skipped) where Debian's python3-matplotlib is absent.
 # usage: study_triaxial_plots.sh LSGRAIN_BINARY SOURCE_DIR WORK_DIR
 set -euo pipefail
@@ -105,4 +106,34 @@ if errors:
     print("FAIL: " + "\nFAIL: ".join(errors))
     sys.exit(1)
 EOF
+# scripts/compare_studies.py: the study against itself, every level twice, its cells the table's
+"$py" "$src/scripts/compare_studies.py" "$out" "$out" >"$work/compare.md" 2>"$work/log" \
+  || fail "compare_studies.py: $(cat "$work/log")"
+"$py" - "$out" "$work/compare.md" <<'EOF'
+import csv, json, os, sys
+out, md = sys.argv[1], sys.argv[2]
+text = open(md).read().splitlines()
+head = text[0].split(" | ")
+lines = [l for l in text[2:] if l.startswith("| ")]
+rows = list(csv.DictReader(open(os.path.join(out, "levels.csv"))))
+errors = []
+if len(lines) != 2 * len(rows):
+    errors.append("compare.md: %d rows for %d levels x 2" % (len(lines), len(rows)))
+for r in rows:
+    mine = [l.split(" | ") for l in lines if l.startswith("| %s | " % r["level_pct"])]
+    steps = json.load(open(os.path.join(out, "A%04.1f" % float(r["level_pct"]), "summary.json")))["steps"]
+    for cells in mine:
+        # printed to 1 decimal: the cell is levels.csv's value rounded, not recomputed
+        if cells[head.index("φ_c °")] != "%.1f" % float(r["phi_c_deg"]):
+            errors.append("level %s: phi_c %s, levels.csv %s" % (r["level_pct"], cells[head.index("φ_c °")], r["phi_c_deg"]))
+        if cells[head.index("steps")].replace(",", "") != str(steps):
+            errors.append("level %s: steps %s, summary.json %d" % (r["level_pct"], cells[head.index("steps")], steps))
+    if len(mine) != 2:
+        errors.append("level %s: %d rows, not 2" % (r["level_pct"], len(mine)))
+if errors:
+    print("FAIL: " + "\nFAIL: ".join(errors))
+    sys.exit(1)
+EOF
+"$py" "$src/scripts/compare_studies.py" "$work/nowhere" >/dev/null 2>"$work/log" && fail "compare_studies.py: a missing study accepted"
+grep -q "nowhere/levels.csv" "$work/log" || fail "compare_studies.py: the error does not name the file: $(cat "$work/log")"
 echo "study triaxial plots: ok"
