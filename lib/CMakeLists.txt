@@ -2,6 +2,7 @@ configure_file(lsgrain/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/lsgrain/
 
 # Sources that instantiate OpenVDB templates are few and kept apart: they dominate build time.
 add_library(lsgrain
+  lsgrain/error.cpp
   lsgrain/mesh/mesh.cpp
   lsgrain/mesh/units.cpp
   lsgrain/mesh/clean_mesh.cpp
@@ -12,6 +13,7 @@ add_library(lsgrain
   lsgrain/io/atomic_file.cpp
   lsgrain/io/staging_folder.cpp
   lsgrain/io/shape_table.cpp
+  lsgrain/io/shape_json.cpp
   lsgrain/io/vdb_file.cpp
   lsgrain/io/check_vdb_file.cpp
   lsgrain/levelset/from_mesh.cpp
@@ -20,9 +22,12 @@ add_library(lsgrain
   lsgrain/levelset/grid_mass.cpp
   lsgrain/levelset/diagnostics.cpp
   lsgrain/levelset/check_level_set.cpp
+  lsgrain/levelset/voxel_size.cpp
   lsgrain/shape/surface_measures.cpp
   lsgrain/shape/shape_indices.cpp
   lsgrain/shape/measure.cpp
+  lsgrain/shape/measure_level_set.cpp
+  lsgrain/particle_options.cpp
   lsgrain/particle.cpp
   lsgrain/generate/ballast_generator.cpp
   lsgrain/abrasion/firey_flow.cpp

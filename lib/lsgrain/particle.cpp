@@ -9,31 +9,6 @@
 
 namespace lsgrain {
 
-void validate(const ParticleOptions& o)
-{
-    if (o.voxelSize != 0.0) validateVoxelSize(o.voxelSize, "voxel size option");
-    if (!(o.resolution >= 8 && o.resolution <= 1000))
-        throw Error("resolution " + std::to_string(o.resolution) + " is out of range (8 to 1000 voxels per D_eq)");
-    if (!(o.halfWidthVoxels >= 3.0 && o.halfWidthVoxels <= 20.0))
-        throw Error("narrow-band half-width " + num(o.halfWidthVoxels) + " is out of range (3 to 20 voxels)");
-    if (!(o.density >= 1.0 && o.density <= 30000.0))
-        throw Error("density " + num(o.density) + " kg/m^3 is out of range (1 to 30000)");
-    if (!(o.epsilonVoxels >= 0.5 && o.epsilonVoxels <= o.halfWidthVoxels - 1.0))
-        throw Error("Heaviside eps " + num(o.epsilonVoxels) + " voxels is out of range (0.5 to half-width - 1)");
-}
-
-void validateVoxelSize(double h, const std::string& context)
-{
-    const std::string where = context.empty() ? std::string() : context + ": ";
-    if (!std::isfinite(h) || !(h > 0.0)) throw Error(where + "voxel size " + num(h) + " m is not a positive number");
-    if (h < kMinVoxelSize)
-        throw Error(where + "voxel size " + num(h) + " m is below the smallest OpenVDB supports (" + num(kMinVoxelSize) +
-                    " m): lower the resolution or check the units");
-    if (h > kMaxVoxelSize)
-        throw Error(where + "voxel size " + num(h) + " m is above the largest for a particle (" + num(kMaxVoxelSize) +
-                    " m): check the units");
-}
-
 openvdb::FloatGrid::Ptr makeParticle(const LoadedMesh& lm, const ParticleOptions& options, const std::string& name)
 {
     validate(options);

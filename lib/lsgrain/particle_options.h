@@ -1,18 +1,10 @@
 // ParticleOptions: how a mesh becomes a level-set particle. SI units.
 #pragma once
+#include "lsgrain/levelset/voxel_size.h"  // kMinVoxelSize, kMaxVoxelSize, validateVoxelSize
+
 #include <string>
 
 namespace lsgrain {
-
-/// Voxel sizes a particle grid may have, m. OpenVDB's transform refuses scales whose cube is
-/// below 3e-15 (voxels under ~14.4 um: "Non-zero scale values required"); the upper end is
-/// D_eq 1 km at the coarsest resolution (8 voxels per D_eq).
-constexpr double kMinVoxelSize = 1.5e-5;
-constexpr double kMaxVoxelSize = 125.0;
-
-/// Throws lsgrain::Error "CONTEXT: voxel size H m is ..." unless kMinVoxelSize <= h <= kMaxVoxelSize.
-/// The message says what to change (resolution or units).
-void validateVoxelSize(double voxelSize, const std::string& context);
 
 struct ParticleOptions {
     int resolution = 50;          ///< N = D_eq / voxel size (paper: D/d_grid = 50)

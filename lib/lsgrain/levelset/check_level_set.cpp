@@ -1,7 +1,7 @@
 #include "lsgrain/levelset/check_level_set.h"
 
 #include "lsgrain/error.h"
-#include "lsgrain/particle_options.h"
+#include "lsgrain/levelset/voxel_size.h"
 
 #include <cmath>
 
