@@ -1,5 +1,6 @@
 #include "lsgrain/micro/contact_snapshot.h"
 
+#include "lsgrain/dem/simulation.h"
 #include "lsgrain/error.h"
 #include "lsgrain/io/atomic_file.h"
 

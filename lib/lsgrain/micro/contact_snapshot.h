@@ -1,10 +1,9 @@
 // ContactSnapshot: every contact of one LS-DEM state with what the micromechanical measures need
-// (issue 7, item 1): bodies, contact point, normal, normal and tangential force vectors, branch
+// (paper section 5): bodies, contact point, normal, normal and tangential force vectors, branch
 // vector (centroid a -> centroid b) and both centroid-to-contact vectors, sliding flag; plus the
 // box (V of Eq. 7) and the protocol state. Saved as a versioned binary file (exact doubles, read
 // back by readContactSnapshot) and as CSV (for any other tool). Units: m, N, s.
 #pragma once
-#include "lsgrain/dem/simulation.h"
 #include "lsgrain/dem/contact_side.h"
 
 #include <Eigen/Core>
@@ -12,6 +11,8 @@
 #include <vector>
 
 namespace lsgrain {
+
+class Simulation;  // dem/simulation.h: only contactSnapshot() reads one
 
 struct ContactSample {
     int a = 0, b = 0;           ///< bodies; b: a body or a wall side (dem/contact_side.h; then xb = point, branch = ra)
