@@ -33,6 +33,13 @@ std::vector<double> parseNumberList(const std::string& option, const std::string
     return out;
 }
 
+std::string numberList(const std::vector<double>& values)
+{
+    std::string text;
+    for (double v : values) text += (text.empty() ? "" : ",") + num(v);
+    return text;
+}
+
 void refuseOverwrite(const std::string& output, const std::vector<std::string>& inputs)
 {
     std::error_code ec;

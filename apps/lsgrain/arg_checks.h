@@ -9,6 +9,8 @@ namespace lsgrain::cli {
 
 /// "2.5,5,10" -> {2.5, 5, 10}; refuses empty items ("5,,10"), trailing junk ("5%"), non-finite values.
 std::vector<double> parseNumberList(const std::string& option, const std::string& text);
+/// {2.5, 5, 10} -> "2.5,5,10" (each as lsgrain::num writes it): what parseNumberList reads back.
+std::string numberList(const std::vector<double>& values);
 
 /// Refuses an output path that names one of the inputs (same file, through links or relative paths).
 void refuseOverwrite(const std::string& output, const std::vector<std::string>& inputs);

@@ -4,6 +4,7 @@
 #include "options.h"
 #include "terminal.h"
 
+#include "lsgrain/defaults.h"
 #include "lsgrain/abrasion/abrade_files.h"
 
 #include <iostream>
@@ -15,7 +16,7 @@ void addAbradeCommand(CLI::App& app)
     auto* cmd = app.add_subcommand("abrade", "abrade particles by Firey's law (Gaussian-curvature flow) to mass-loss levels");
     struct Args {
         std::vector<std::string> inputs;
-        std::string out, meshFormat = "stl", levels = "2.5,5,10,20,30";
+        std::string out, meshFormat = "stl", levels = numberList(kDefaultLevelsPct);
         double voxelSize = 0.0;
         bool skipBad = false;
         AbrasionOptions abrasion;

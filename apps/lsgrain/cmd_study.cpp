@@ -6,6 +6,7 @@
 #include "options.h"
 #include "terminal.h"
 
+#include "lsgrain/defaults.h"
 #include "lsgrain/study/study_files.h"
 
 #include <iostream>
@@ -20,7 +21,7 @@ void addStudyCommand(CLI::App& app)
     auto* cmd = study->add_subcommand("shapes", "shape evolution under abrasion: indices and asperity radii per level, tables for the figures");
     struct Args {
         std::vector<std::string> inputs;
-        std::string out, grading, levels = "2.5,5,10,20,30";
+        std::string out, grading, levels = numberList(kDefaultLevelsPct);
         StudyOptions study;
         ParticleArgs particle;
     };

@@ -5,6 +5,7 @@
 #include "lsgrain/abrasion/abrade_files.h"
 #include "lsgrain/abrasion/abrade_levels.h"
 #include "lsgrain/abrasion/firey_flow.h"
+#include "lsgrain/defaults.h"
 #include "lsgrain/mesh/units.h"
 #include "lsgrain/study/study_files.h"
 
@@ -88,7 +89,7 @@ void bindAbrasion(py::module_& m)
             const Callbacks cb = call.callbacks(progress);
             return call.run<std::vector<AbrasionLevel>>([&] { return abradeToLevels(*g.grid, o, cb); });
         },
-        py::arg("grid"), py::arg("levels_pct") = std::vector<double>{2.5, 5, 10, 20, 30}, py::arg("tolerance_pct") = 0.01,
+        py::arg("grid"), py::arg("levels_pct") = kDefaultLevelsPct, py::arg("tolerance_pct") = 0.01,
         py::arg("b_m3_per_s") = 1.0, py::arg("cfl") = 0.4, py::arg("progress") = py::none(),
         "Abrade a particle to each mass-loss level (%, increasing, in (0, 100)). Returns the fresh\n"
         "particle (A00.0) then one AbrasionLevel per level, grids named A02.5 etc. progress(p: Progress),\n"
@@ -121,7 +122,7 @@ void bindAbrasion(py::module_& m)
             out["rows"] = rows, out["written"] = r.written, out["skipped"] = r.skipped;
             return out;
         },
-        py::arg("inputs"), py::arg("out_dir"), py::arg("levels_pct") = std::vector<double>{2.5, 5, 10, 20, 30},
+        py::arg("inputs"), py::arg("out_dir"), py::arg("levels_pct") = kDefaultLevelsPct,
         py::arg("resolution") = 50, py::arg("voxel_size_m") = 0.0, py::arg("units") = "m", py::arg("mesh_format") = "stl",
         py::arg("skip_bad") = false, py::arg("progress") = py::none(),
         "What `lsgrain abrade` does: every input (mesh or .vdb) abraded to every level and written to\n"
@@ -162,8 +163,8 @@ void bindStudy(py::module_& m)
             ParticleStudy s = call.run<ParticleStudy>([&] { return studyParticle(*g.grid, o, cb); });
             return s.levels;
         },
-        py::arg("grid"), py::arg("levels_pct") = std::vector<double>{2.5, 5, 10, 20, 30}, py::arg("filter_scale") = 10.0,
-        py::arg("density_kg_m3") = 2700.0, py::arg("progress") = py::none(),
+        py::arg("grid"), py::arg("levels_pct") = kDefaultLevelsPct, py::arg("filter_scale") = 10.0,
+        py::arg("density_kg_m3") = kDefaultDensity, py::arg("progress") = py::none(),
         "The shape study of one particle (what `lsgrain study shapes` does per file): abrade to each\n"
         "level and measure the shape and the APSS asperity radii there. Returns [StudyLevel], fresh first.\n"
         "progress(p: Progress) as abrade_to_levels. Releases the GIL; Ctrl-C raises KeyboardInterrupt.");
@@ -181,7 +182,7 @@ void bindStudy(py::module_& m)
             const Callbacks cb = call.callbacks(progress);
             return call.run<StudyFilesResult>([&] { return studyFiles(inputs, outDir, o, cb); }).inputs;
         },
-        py::arg("inputs"), py::arg("out_dir"), py::arg("levels_pct") = std::vector<double>{2.5, 5, 10, 20, 30},
+        py::arg("inputs"), py::arg("out_dir"), py::arg("levels_pct") = kDefaultLevelsPct,
         py::arg("resolution") = 50, py::arg("units") = "m", py::arg("grading") = "", py::arg("progress") = py::none(),
         "What `lsgrain study shapes` does: the study tables, meshes and settings.json in out_dir, all\n"
         "or nothing. Returns the files studied (folders expanded). progress(p: Progress) as abrade_files.\n"

@@ -1,6 +1,7 @@
 // lsgrain.Grid (a level set), VDB files, particles from meshes, and measurement.
 #include "py_support.h"
 
+#include "lsgrain/defaults.h"
 #include "lsgrain/io/vdb_file.h"
 #include "lsgrain/levelset/to_mesh.h"
 #include "lsgrain/mesh/clean_mesh.h"
@@ -167,7 +168,7 @@ void bindGrid(py::module_& m)
         "make_particle",
         [](const std::variant<std::string, Mesh>& source, int resolution, double voxelSize, double halfWidth,
            const std::string& units, const std::string& name) {
-            const ParticleOptions o = particleOptions(resolution, voxelSize, halfWidth, 2700.0, 1.5);
+            const ParticleOptions o = particleOptions(resolution, voxelSize, halfWidth, kDefaultDensity, 1.5);
             LongCall call;
             const LoadedMesh lm = loaded(source, units, name, call);
             call.check();
@@ -185,7 +186,7 @@ void bindGrid(py::module_& m)
             py::gil_scoped_release release;
             return measureLevelSet(*g.grid, density, eps);
         },
-        py::arg("grid"), py::arg("density_kg_m3") = 2700.0, py::arg("epsilon_voxels") = 1.5,
+        py::arg("grid"), py::arg("density_kg_m3") = kDefaultDensity, py::arg("epsilon_voxels") = 1.5,
         "Mass properties (Appendix A.2-A.4) and shape indices (section 2.1) of a level-set particle.");
     m.def(
         "measure_mesh_file",
@@ -199,7 +200,7 @@ void bindGrid(py::module_& m)
             return measureLoadedMesh(lm, o);
         },
         py::arg("path"), py::arg("units") = "m", py::arg("resolution") = 50, py::arg("voxel_size_m") = 0.0,
-        py::arg("density_kg_m3") = 2700.0, py::arg("half_width_voxels") = 5.0, py::arg("epsilon_voxels") = 1.5,
+        py::arg("density_kg_m3") = kDefaultDensity, py::arg("half_width_voxels") = 5.0, py::arg("epsilon_voxels") = 1.5,
         "What `lsgrain shape FILE` measures: load and repair the mesh, build its level set, measure it.");
     m.def(
         "measure_files",
@@ -214,7 +215,7 @@ void bindGrid(py::module_& m)
             return call.run<MeasureFilesResult>([&] { return measureFiles(inputs, o, cb); }).rows;
         },
         py::arg("inputs"), py::arg("units") = "m", py::arg("resolution") = 50, py::arg("voxel_size_m") = 0.0,
-        py::arg("density_kg_m3") = 2700.0, py::arg("skip_bad") = false, py::arg("progress") = py::none(),
+        py::arg("density_kg_m3") = kDefaultDensity, py::arg("skip_bad") = false, py::arg("progress") = py::none(),
         "What `lsgrain shape FILES...` measures, in parallel: [ShapeRecord] in input order. A bad input\n"
         "raises lsgrain.Error, or with skip_bad=True is skipped with a warning. progress(p: Progress):\n"
         "each finished file (p.stage 'finished', p.item its stem). Releases the GIL; Ctrl-C raises\n"

@@ -7,6 +7,7 @@
 // lsgrain_b_m3_per_s, and lsgrain_deq_m of the level (the fresh D_eq times (1 - A)^(1/3)).
 #pragma once
 #include "lsgrain/abrasion/firey_flow.h"
+#include "lsgrain/defaults.h"
 
 #include <functional>
 #include <string>
@@ -15,7 +16,7 @@
 namespace lsgrain {
 
 struct AbrasionOptions {
-    std::vector<double> levelsPct = {2.5, 5, 10, 20, 30};  ///< mass-loss levels, %
+    std::vector<double> levelsPct = kDefaultLevelsPct;  ///< mass-loss levels, %
     double tolerancePct = 0.01;  ///< landing tolerance of the stepping, % (absolute)
     FireyOptions flow;
 };

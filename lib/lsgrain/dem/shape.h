@@ -1,9 +1,11 @@
-// Shape: one rigid particle shape for LS-DEM (paper section 4.1, issue 5), shared by any number of
+// Shape: one rigid particle shape for LS-DEM (paper section 4.1), shared by any number of
 // bodies: its narrow-band level set (kept as built and sampled through the map from the body frame,
 // x_grid = centre + rotation * y), its mass properties in the principal frame (centroid at the
 // origin, principal axes along x, y, z), a bounding radius and surface nodes with area weights.
 // Units: m, kg, kg m^2, m^2.
 #pragma once
+#include "lsgrain/defaults.h"
+
 #include <Eigen/Core>
 #include <openvdb/openvdb.h>
 #include <cstdint>
@@ -25,7 +27,7 @@ struct NodeCluster {
 };
 
 struct ShapeOptions {
-    double density = 2700;  ///< kg/m^3
+    double density = kDefaultDensity;  ///< kg/m^3
     int nodes = 2000;       ///< target node count (the result is within 2 %)
     unsigned seed = 1;      ///< node sampling
 };

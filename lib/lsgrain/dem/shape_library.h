@@ -1,4 +1,4 @@
-// loadShapeLibrary: the LS-DEM shapes of a triaxial test from files (issue 6): meshes become level
+// loadShapeLibrary: the LS-DEM shapes of a triaxial test from files: meshes become level
 // sets (particle.h, `resolution` voxels per D_eq), .vdb files give their level set named `grid`
 // (e.g. "A30.0" from lsgrain abrade; "" = the first). Every shape is scaled by `scale` (values and
 // voxel size) and gets `nodes` surface nodes. Errors name the file (unreadable, no such grid,
@@ -15,7 +15,7 @@ namespace lsgrain {
 
 struct ShapeLibraryOptions {
     std::string grid;
-    double scale = 1, density = 2700;
+    double scale = 1, density = kDefaultDensity;
     int nodes = 2000, resolution = 50;
     LengthUnit units = LengthUnit::m;
 };

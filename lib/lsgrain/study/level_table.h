@@ -1,8 +1,10 @@
-// The study's per-level table (issue 15, item 2): one row per abrasion level, joined from that
+// The study's per-level table (paper section 5): one row per abrasion level, joined from that
 // level's run folder (summary.json, timeseries.csv, analysis/summary.json) and its shape set.
 // Column names carry their units; the critical state is the mean over shear rows with
 // eps1 >= critStrain (the same definition as summary.json and analysis/summary.json).
 #pragma once
+#include "lsgrain/critical_state.h"
+
 #include <string>
 #include <utility>
 #include <vector>
@@ -23,7 +25,7 @@ ShapeSetStats shapeSetStats(const std::vector<std::string>& vdbFiles, const std:
 
 /// The row of one level. Throws lsgrain::Error naming the file when a summary is missing or
 /// lacks a value.
-TableRow levelRow(double levelPct, const ShapeSetStats& shapes, double scale, const std::string& runDir, double critStrain = 0.4);
+TableRow levelRow(double levelPct, const ShapeSetStats& shapes, double scale, const std::string& runDir, double critStrain = kCriticalStateStrain);
 
 std::string tableCsv(const std::vector<TableRow>& rows);
 std::string tableJson(const std::vector<TableRow>& rows);

@@ -5,6 +5,7 @@
 // r_a = 1/(k1 + k2) of the convex vertices. Units: m, 1/m; percentages in %.
 #pragma once
 #include "lsgrain/abrasion/abrade_levels.h"
+#include "lsgrain/defaults.h"
 #include "lsgrain/asperity/apss_curvature.h"
 #include "lsgrain/mesh/mesh.h"
 #include "lsgrain/shape/shape_record.h"
@@ -18,7 +19,7 @@ namespace lsgrain {
 struct StudyOptions {
     AbrasionOptions abrasion;
     ApssOptions apss;
-    double density = 2700;  ///< kg/m^3
+    double density = kDefaultDensity;  ///< kg/m^3
 };
 
 /// Log-spaced r_a histogram bin edges, m: 0.1 mm to 1 m, 10 bins per decade.

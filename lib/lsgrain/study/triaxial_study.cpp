@@ -1,6 +1,8 @@
 #include "lsgrain/study/triaxial_study.h"
 
 #include "lsgrain/abrasion/abrade_files.h"
+#include "lsgrain/critical_state.h"
+#include "lsgrain/error.h"
 #include "lsgrain/io/check_vdb_file.h"
 #include "lsgrain/io/staging_folder.h"
 #include "lsgrain/io/text_file.h"
@@ -65,7 +67,7 @@ nlohmann::json settingsJson(const TriaxialStudyConfig& c, const std::string& abr
 {
     return {{"config", c.triaxial.path}, {"levels_pct", c.levelsPct}, {"abrasion_folder", abrasionDir},
             {"abrasion_reused", !c.abrasionDir.empty()}, {"firey", {{"cfl", c.flow.cfl}, {"redistance_every", c.flow.redistanceEvery}}},
-            {"critical_state", "mean over eps1 >= 0.4"}};
+            {"critical_state", "mean over eps1 >= " + num(kCriticalStateStrain)}};
 }
 
 /// Levels side by side: `atOnce` threads take the pending levels in turn, each in a task arena of

@@ -1,4 +1,4 @@
-// TriaxialStudyConfig: the paper's study (section 5; issue 15) from one TOML file: every section
+// TriaxialStudyConfig: the paper's study (section 5) from one TOML file: every section
 // of a triaxial config (triaxial_config.h; [shapes] names the fresh shape set) plus [study]:
 //   levels    = [0, 2.5, 5, 10, 20, 30]   abrasion levels A_l, % (0 = fresh), increasing
 //   abrasion  = "abraded"                 optional: an `lsgrain abrade` output folder to reuse
@@ -10,6 +10,7 @@
 // Errors: lsgrain::Error "FILE: study.KEY: problem".
 #pragma once
 #include "lsgrain/abrasion/abrade_levels.h"
+#include "lsgrain/defaults.h"
 #include "lsgrain/triaxial/triaxial_config.h"
 
 #include <string>
@@ -17,9 +18,17 @@
 
 namespace lsgrain {
 
+/// 0 (the fresh shapes) followed by `levelsPct`.
+inline std::vector<double> withFresh(const std::vector<double>& levelsPct)
+{
+    std::vector<double> v{0};
+    v.insert(v.end(), levelsPct.begin(), levelsPct.end());
+    return v;
+}
+
 struct TriaxialStudyConfig {
     TriaxialConfig triaxial;                              ///< protocol and the fresh shape set
-    std::vector<double> levelsPct{0, 2.5, 5, 10, 20, 30}; ///< A_l, %
+    std::vector<double> levelsPct = withFresh(kDefaultLevelsPct); ///< A_l, %
     std::string abrasionDir;                              ///< "" = abrade the [shapes] set in the study folder
     FireyOptions flow;                                    ///< when abrading here
     int levelsAtOnce = 1;                                 ///< levels side by side (threads shared)

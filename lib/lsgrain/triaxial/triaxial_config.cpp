@@ -65,7 +65,7 @@ TriaxialConfig buildConfig(const toml::table& root, const std::string& path, con
 TriaxialConfig readConfig(const std::string& path, const std::vector<std::string>& extraTables)
 {
     std::error_code ec;
-    // toml++ reads a folder as an empty table ("shapes.files ... required"): name it (issue 19).
+    // toml++ reads a folder as an empty table ("shapes.files ... required"): name it.
     if (std::filesystem::is_directory(path, ec)) throw Error(path + ": is a directory, not a TOML config");
     toml::table root;
     try {
@@ -115,13 +115,13 @@ TriaxialConfig buildConfig(const toml::table& root, const std::string& path, con
         }
         if (c.files.empty()) r.fail("shapes.files", "the shape library is empty");
         c.copies = int(r.integer(t, "shapes.", "copies", 1, 1, kMaxTriaxialBodies));
-        // A positive whole number, at most kMaxTriaxialBodies (issue 19: 1e7 ran silently for minutes).
+        // A positive whole number, at most kMaxTriaxialBodies (a count of 1e7 would run silently for minutes).
         c.count = int(r.integer(t, "shapes.", "count", 0, 1, kMaxTriaxialBodies));
         if (c.count == 0 && double(c.copies) * double(c.files.size()) > kMaxTriaxialBodies)
             r.fail("shapes.copies", std::to_string(c.files.size()) + " shapes x " + std::to_string(c.copies) + " copies is above the maximum of " +
                                         std::to_string(kMaxTriaxialBodies) + " bodies");
         c.scale = r.num(t, "shapes.", "scale", 1, 0, 1e6, true);
-        c.density = r.num(t, "shapes.", "density", 2700, 0, 1e5, true);
+        c.density = r.num(t, "shapes.", "density", kDefaultDensity, 0, 1e5, true);
         c.nodes = int(r.integer(t, "shapes.", "nodes", 2000, 10, 1000000));
         c.resolution = int(r.integer(t, "shapes.", "resolution", 50, 8, 1000));
         c.units = r.text(t, "shapes.", "units", "m", {"m", "cm", "mm"});
@@ -191,7 +191,7 @@ TriaxialConfig readTriaxialConfig(const std::string& path, const std::vector<std
 {
     try {
         return readConfig(path, extraTables);
-    } catch (const std::filesystem::filesystem_error& e) {  // e.g. an unreadable folder in shapes.files (issue 19)
+    } catch (const std::filesystem::filesystem_error& e) {  // e.g. an unreadable folder in shapes.files
         throw Error(path + ": " + (e.path1().empty() ? std::string() : e.path1().string() + ": ") + e.code().message());
     }
 }

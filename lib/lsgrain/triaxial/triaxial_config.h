@@ -1,7 +1,8 @@
-// TriaxialConfig: everything a triaxial test needs (issue 6, item 1), read from a TOML file by
+// TriaxialConfig: everything a triaxial test needs (paper section 4.2), read from a TOML file by
 // readTriaxialConfig. Unknown keys and out-of-range values are errors naming the file and key.
 // Units: SI (m, s, kg, Pa, N/m); see docs/triaxial.md and docs/examples/*.toml.
 #pragma once
+#include "lsgrain/defaults.h"
 #include "lsgrain/dem/contact_law.h"
 
 #include <string>
@@ -22,7 +23,7 @@ struct TriaxialConfig {
     int copies = 1;                  ///< bodies per shape (or `count` in total, cycling through the shapes)
     int count = 0;                   ///< 0 = shapes x copies; else 1..kMaxTriaxialBodies
     double scale = 1;                ///< size factor applied to every shape
-    double density = 2700;           ///< kg/m^3
+    double density = kDefaultDensity; ///< kg/m^3
     int nodes = 2000;                ///< surface nodes per shape
     int resolution = 50;             ///< voxels per D_eq when a mesh is converted
     std::string units = "m";         ///< mesh units: m, cm, mm
