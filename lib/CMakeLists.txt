@@ -38,6 +38,7 @@ add_library(lsgrain
   lsgrain/abrasion/abrade_files.cpp
   lsgrain/io/abrasion_table.cpp
   lsgrain/io/text_file.cpp
+  lsgrain/io/csv_columns.cpp
   lsgrain/io/ply_scalars.cpp
   lsgrain/asperity/point_grid.cpp
   lsgrain/asperity/apss_curvature.cpp

@@ -1,9 +1,11 @@
-// Issue 19 regressions in the library: voxel-size range, level names, level-set checks on read,
-// staging folders (all or nothing), clean-mesh option checks, the sampler's accessor lifetime.
+// Reliability regressions in the library: voxel-size range, level names, level-set checks on read,
+// staging folders (all or nothing, merged or replacing), numeric CSV tables, grids by name,
+// clean-mesh option checks, the sampler's accessor lifetime.
 #include "support.h"
 
 #include "lsgrain/abrasion/abrade_files.h"
 #include "lsgrain/abrasion/abrade_levels.h"
+#include "lsgrain/io/csv_columns.h"
 #include "lsgrain/io/staging_folder.h"
 #include "lsgrain/io/vdb_file.h"
 #include "lsgrain/levelset/check_level_set.h"
@@ -145,6 +147,40 @@ TEST_CASE("a staging folder leaves nothing unless committed, and merges folders"
     REQUIRE_THROWS_WITH(lsgrain::StagingFolder((dir / "afile").string()), Contains("afile: exists and is not a folder"));
     REQUIRE_THROWS_WITH(lsgrain::checkOutputFile((dir / "nowhere" / "x.csv").string()), Contains("does not exist"));
     REQUIRE_THROWS_WITH(lsgrain::checkOutputFile(dir.string()), Contains("is a folder"));
+}
+
+TEST_CASE("a numeric CSV table is read by column; a bad field names the file and row", "[reliability][io]")
+{
+    const fs::path dir = scratch("csv");
+    const auto write = [&](const std::string& name, const std::string& text) {
+        std::ofstream(dir / name) << text;
+        return (dir / name).string();
+    };
+    const lsgrain::CsvColumns t = lsgrain::readCsvColumns(write("ok.csv", "step,eps1\n0,0\n\n100,1.5e-3\n"));
+    REQUIRE(t.names == std::vector<std::string>{"step", "eps1"});
+    CHECK(t.at("step") == std::vector<double>{0, 100});
+    CHECK(t.at("eps1") == std::vector<double>{0, 1.5e-3});  // strtod of the printed text: exact
+    CHECK(t.find("q_Pa") == nullptr);
+    CHECK_THROWS_WITH(t.at("q_Pa"), Contains("ok.csv: lacks the column q_Pa"));
+    CHECK_THROWS_WITH(lsgrain::readCsvColumns(write("word.csv", "a,b\n1,2\n3,x\n")), Contains("word.csv:3: 'x' is not a number"));
+    CHECK_THROWS_WITH(lsgrain::readCsvColumns(write("long.csv", "a,b\n1,2,3\n")), Contains("long.csv:2: more fields than the header"));
+    CHECK_THROWS_WITH(lsgrain::readCsvColumns(write("short.csv", "a,b\n1\n")), Contains("short.csv:2: fewer fields than the header"));
+    CHECK_THROWS_WITH(lsgrain::readCsvColumns(write("empty.csv", "")), Contains("empty.csv: empty"));
+    CHECK_THROWS_WITH(lsgrain::readCsvColumns((dir / "none.csv").string()), Contains("none.csv: cannot read"));
+}
+
+TEST_CASE("a level set is found by name, the first one when no name is given", "[reliability][io]")
+{
+    const fs::path dir = scratch("by-name");
+    lsgrain::ParticleOptions po;
+    po.resolution = 16;
+    auto a = lsgrain::makeParticle(sphereOfDiameter(0.05, "a.stl"), po, "A00.0");
+    auto b = lsgrain::makeParticle(sphereOfDiameter(0.04, "b.stl"), po, "A10.0");
+    const std::string path = (dir / "two.vdb").string();
+    lsgrain::writeVdb(path, {a, b});
+    CHECK(lsgrain::readLevelSet(path, "A10.0")->getName() == "A10.0");
+    CHECK(lsgrain::readLevelSet(path, "")->getName() == "A00.0");
+    CHECK_THROWS_WITH(lsgrain::readLevelSet(path, "A20.0"), Contains("two.vdb: no level-set grid named 'A20.0'"));
 }
 
 TEST_CASE("measuring twice gives identical alpha_p (normals sample a live accessor)", "[reliability][shape]")

@@ -1,4 +1,4 @@
-// The paper's study as one call (study/triaxial_study.h; issue 15): a two-level study on a tiny
+// The paper's study as one call (study/triaxial_study.h): a two-level study on a tiny
 // set runs end to end; its table equals each level's own summaries; a study stopped in its second
 // level and resumed gives the uninterrupted study's table; bad configs write nothing.
 #include "support.h"
@@ -215,7 +215,7 @@ TEST_CASE("study: bad configs are one clear error and write nothing", "[study][t
     ao.abrasion.levelsPct = {10};
     ao.particle.resolution = 20;
     abradeFiles({(d / "shapes" / "b0.stl").string()}, (d / "ab10").string(), ao);
-    refused("[study]\nlevels = [0, 20]\nabrasion = \"ab10\"\n", "b0.vdb: has no grid A20.0");
+    refused("[study]\nlevels = [0, 20]\nabrasion = \"ab10\"\n", "b0.vdb: no level-set grid named 'A20.0'");
     refused("[study]\nlevels = [0]\n", "give at least one level above 0 %");
     // A shape file that vanished after the config was read.
     const auto cfg = readTriaxialStudyConfig(tinyConfig(d, "[study]\nlevels = [0, 20]\n").string());

@@ -32,18 +32,12 @@ void addVdb2MeshCommand(CLI::App& app)
         requireExtension(args->output, {".stl", ".obj", ".ply"}, "unknown mesh format");
         checkOutputFile(args->output);
         const auto grids = readLevelSets(args->input);
-        openvdb::FloatGrid::Ptr grid = grids.front();
+        const openvdb::FloatGrid::Ptr grid = levelSetNamed(grids, args->grid, args->input);
         if (args->grid.empty() && grids.size() > 1) {
             std::string names;
             for (const auto& g : grids) names += (names.empty() ? "" : ", ") + g->getName();
             printWarning(args->input + " holds " + std::to_string(grids.size()) + " level sets (" + names + "); meshing '" +
                          grid->getName() + "' (choose one with --grid)");
-        }
-        if (!args->grid.empty()) {
-            grid = nullptr;
-            for (const auto& g : grids)
-                if (g->getName() == args->grid) grid = g;
-            if (!grid) throw Error(args->input + ": no level-set grid named '" + args->grid + "'");
         }
         const double bg = grid->background();
         if (!(std::abs(args->iso) < bg))

@@ -4,6 +4,7 @@
 #include "py_support.h"
 
 #include "lsgrain/critical_state.h"
+#include "lsgrain/io/csv_columns.h"
 #include "lsgrain/micro/analyze_run.h"
 #include "lsgrain/progress.h"
 #include "lsgrain/study/triaxial_study.h"
@@ -27,33 +28,10 @@ namespace {
 // timeseries.csv as {column: float64 array} (every column is numeric).
 py::dict readTimeseries(const std::string& runDir)
 {
-    const std::string path = runDir + "/timeseries.csv";
-    std::ifstream in(path);
-    if (!in) throw Error(path + ": cannot read");
-    std::string line;
-    if (!std::getline(in, line) || line.empty()) throw Error(path + ": empty");
-    std::vector<std::string> names;
-    std::stringstream hs(line);
-    for (std::string n; std::getline(hs, n, ',');) names.push_back(n);
-    std::vector<std::vector<double>> cols(names.size());
-    long row = 1;
-    while (std::getline(in, line)) {
-        ++row;
-        if (line.empty()) continue;
-        std::stringstream ls(line);
-        std::size_t k = 0;
-        for (std::string v; std::getline(ls, v, ','); ++k) {
-            if (k >= names.size()) throw Error(path + ":" + std::to_string(row) + ": more fields than the header");
-            char* end = nullptr;
-            const double x = std::strtod(v.c_str(), &end);
-            if (end == v.c_str()) throw Error(path + ":" + std::to_string(row) + ": '" + v + "' is not a number");
-            cols[k].push_back(x);
-        }
-        if (k != names.size()) throw Error(path + ":" + std::to_string(row) + ": fewer fields than the header");
-    }
+    const CsvColumns t = readCsvColumns(runDir + "/timeseries.csv");
     py::dict d;
-    for (std::size_t k = 0; k < names.size(); ++k)
-        d[py::str(names[k])] = py::array_t<double>(py::ssize_t(cols[k].size()), cols[k].data());
+    for (std::size_t k = 0; k < t.names.size(); ++k)
+        d[py::str(t.names[k])] = py::array_t<double>(py::ssize_t(t.values[k].size()), t.values[k].data());
     return d;
 }
 

@@ -20,12 +20,7 @@ std::vector<std::shared_ptr<const Shape>> loadShapeLibrary(const std::vector<std
     for (const auto& f : files) try {
         openvdb::FloatGrid::Ptr g;
         if (std::filesystem::path(f).extension() == ".vdb") {
-            for (const auto& c : readLevelSets(f))
-                if (o.grid.empty() || c->getName() == o.grid) {
-                    g = c;
-                    break;
-                }
-            if (!g) throw Error(f + ": no level set named '" + o.grid + "'");
+            g = readLevelSet(f, o.grid);
         } else {
             MeshLoadOptions mo;
             mo.units = o.units;
@@ -34,7 +29,7 @@ std::vector<std::shared_ptr<const Shape>> loadShapeLibrary(const std::vector<std
             // (the grid carries no density: the shape's mass uses o.density below)
             g = makeParticle(loadMesh(f, mo), po);
         }
-        // OpenVDB refuses a map this fine ("ArithmeticError: Non-zero scale values required", issue 19).
+        // OpenVDB refuses a map this fine ("ArithmeticError: Non-zero scale values required").
         const double dx = g->voxelSize()[0] * o.scale;
         if (!(dx >= kMinVoxelSize && dx <= kMaxVoxelSize))
             throw Error(f + ": shapes.scale = " + num(o.scale) + " gives voxels of " + num(dx) + " m, outside the " + num(kMinVoxelSize) + " to " +

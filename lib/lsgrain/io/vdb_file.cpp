@@ -51,4 +51,17 @@ std::vector<openvdb::FloatGrid::Ptr> readLevelSets(const std::string& path)
     return out;
 }
 
+openvdb::FloatGrid::Ptr levelSetNamed(const std::vector<openvdb::FloatGrid::Ptr>& grids, const std::string& name,
+                                      const std::string& path)
+{
+    for (const auto& g : grids)
+        if (name.empty() || g->getName() == name) return g;
+    throw Error(path + ": no level-set grid named '" + name + "'");
+}
+
+openvdb::FloatGrid::Ptr readLevelSet(const std::string& path, const std::string& name)
+{
+    return levelSetNamed(readLevelSets(path), name, path);
+}
+
 }  // namespace lsgrain

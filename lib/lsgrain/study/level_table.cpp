@@ -1,6 +1,7 @@
 #include "lsgrain/study/level_table.h"
 
 #include "lsgrain/error.h"
+#include "lsgrain/io/csv_columns.h"
 #include "lsgrain/io/text_file.h"
 #include "lsgrain/io/vdb_file.h"
 #include "lsgrain/shape/measure_level_set.h"
@@ -8,7 +9,6 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <tbb/parallel_for.h>
@@ -42,25 +42,6 @@ double get(const nlohmann::json& j, const std::string& path, const std::string& 
     return j[key].get<double>();
 }
 
-/// Columns of timeseries.csv as numbers.
-std::map<std::string, std::vector<double>> readCsv(const std::string& path)
-{
-    std::ifstream f(path);
-    if (!f) throw Error(path + ": missing");
-    std::string line;
-    std::getline(f, line);
-    std::vector<std::string> names;
-    std::stringstream h(line);
-    for (std::string c; std::getline(h, c, ',');) names.push_back(c);
-    std::map<std::string, std::vector<double>> cols;
-    while (std::getline(f, line)) {
-        std::stringstream r(line);
-        std::size_t k = 0;
-        for (std::string c; std::getline(r, c, ',') && k < names.size(); ++k) cols[names[k]].push_back(std::strtod(c.c_str(), nullptr));
-    }
-    return cols;
-}
-
 }  // namespace
 
 ShapeSetStats shapeSetStats(const std::vector<std::string>& files, const std::string& grid, double density)
@@ -68,13 +49,9 @@ ShapeSetStats shapeSetStats(const std::vector<std::string>& files, const std::st
     std::vector<ShapeRecord> rec(files.size());
     std::vector<double> loss(files.size(), 0.0);
     tbb::parallel_for(std::size_t(0), files.size(), [&](std::size_t i) {
-        for (const auto& g : readLevelSets(files[i]))
-            if (g->getName() == grid) {
-                rec[i] = measureLevelSet(*g, density);
-                if (auto m = g->getMetadata<openvdb::DoubleMetadata>("lsgrain_mass_loss_pct")) loss[i] = m->value();
-                return;
-            }
-        throw Error(files[i] + ": has no grid " + grid);
+        const openvdb::FloatGrid::Ptr g = readLevelSet(files[i], grid);
+        rec[i] = measureLevelSet(*g, density);
+        if (auto m = g->getMetadata<openvdb::DoubleMetadata>("lsgrain_mass_loss_pct")) loss[i] = m->value();
     });
     ShapeSetStats s;
     s.shapes = int(files.size());
@@ -97,13 +74,13 @@ TableRow levelRow(double level, const ShapeSetStats& sh, double scale, const std
     if (!s.contains("critical_state")) throw Error(sp + ": lacks critical_state (the run did not reach eps1 " + num(critStrain) + ")");
     const nlohmann::json& sc = s["critical_state"];
     const nlohmann::json& ac = a["critical_state"];
-    const auto ts = readCsv(tp);
+    const CsvColumns ts = readCsvColumns(tp);
     const double d50 = get(s, sp, "D50_m"), dMax = sh.dMax * scale;
     // Critical-state and end-of-compression values from the time series.
     double coordC = 0, overlapC = 0, overlapEnd = 0, boxEnd[3] = {0, 0, 0};
     int n = 0;
     const auto& stage = ts.at("stage");
-    const bool hasBox = ts.count("box_x_m") && ts.count("mean_overlap_m");
+    const bool hasBox = ts.find("box_x_m") && ts.find("mean_overlap_m");
     if (!hasBox) throw Error(tp + ": lacks the box_*_m and mean_overlap_m columns (a run from before lsgrain 0.2)");
     for (std::size_t r = 0; r < stage.size(); ++r) {
         if (stage[r] == 0) {  // the last compression row: the end of compression
