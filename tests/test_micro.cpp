@@ -1,4 +1,4 @@
-// Micromechanics (issue 7): fabric tensors and anisotropies on a synthetic contact set with
+// Micromechanics (paper section 5): fabric tensors and anisotropies on a synthetic contact set with
 // known distributions, the subnetwork stress partition (Eq. 8-10), friction mobilization, and the
 // contact snapshot format (round trip, other version, truncation).
 #include "lsgrain/error.h"
@@ -260,6 +260,14 @@ TEST_CASE("contact snapshots: exact round trip, another version, truncation and 
     int staging = 0;
     for (const auto& e : fs::directory_iterator(dir / "run")) staging += e.path().filename().string().find("staging") != std::string::npos;
     CHECK(staging == 0);
+    for (const auto& e : fs::directory_iterator(dir / "run" / "analysis")) staging += e.path().filename().string().find("staging") != std::string::npos;
+    CHECK(staging == 0);
+    // A new analysis replaces the old one as a whole: a file only the old one had is gone.
+    fs::remove(dir / "run" / "contacts" / "contacts_0000009000.bin");
+    std::ofstream(dir / "run" / "analysis" / "force_chains_0000000001.vtp") << "stale";
+    CHECK(analyzeRun((dir / "run").string()).snapshots == 1);
+    CHECK(fs::exists(dir / "run" / "analysis" / "force_chains_0000004200.vtp"));
+    CHECK(!fs::exists(dir / "run" / "analysis" / "force_chains_0000000001.vtp"));
     CHECK_THROWS_WITH(analyzeRun((dir / "nowhere").string()), Catch::Contains("no contacts/ folder"));
     fs::remove_all(dir);
 }

@@ -149,6 +149,25 @@ TEST_CASE("a staging folder leaves nothing unless committed, and merges folders"
     REQUIRE_THROWS_WITH(lsgrain::checkOutputFile(dir.string()), Contains("is a folder"));
 }
 
+TEST_CASE("a staging folder committed in place of its folder leaves only the staged files", "[reliability][io]")
+{
+    const fs::path dir = scratch("staging-replace");
+    fs::create_directories(dir / "old" / "sub");
+    std::ofstream(dir / "old" / "sub" / "stale.vtp") << "stale";
+    std::ofstream(dir / "kept.csv") << "old";
+    {
+        lsgrain::StagingFolder s(dir.string());
+        std::ofstream(s.file("kept.csv")) << "new";
+        std::ofstream(s.file("fresh.json")) << "{}";
+        s.commitReplacing();
+    }
+    CHECK(entries(dir) == 2);  // kept.csv, fresh.json: neither the stale folder nor the staging folder
+    std::ifstream f(dir / "kept.csv");
+    std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    CHECK(text == "new");
+    CHECK(fs::exists(dir / "fresh.json"));
+}
+
 TEST_CASE("a numeric CSV table is read by column; a bad field names the file and row", "[reliability][io]")
 {
     const fs::path dir = scratch("csv");

@@ -92,4 +92,15 @@ void StagingFolder::commit()
     committed_ = true;
 }
 
+void StagingFolder::commitReplacing()
+{
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir_)) {
+        if (e.path() == fs::path(path_)) continue;
+        fs::remove_all(e.path(), ec);
+        if (ec) throw Error(e.path().string() + ": cannot remove: " + ec.message());
+    }
+    commit();
+}
+
 }  // namespace lsgrain

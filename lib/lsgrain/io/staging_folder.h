@@ -32,6 +32,8 @@ public:
     std::string file(const std::string& name) const;    ///< path() / name
     /// Move every entry of the staging folder into `dir` (replacing same-named ones) and remove it.
     void commit();
+    /// Make `dir` hold the staged entries only: every other entry of `dir` is removed, then commit().
+    void commitReplacing();
 
 private:
     std::string dir_, path_;

@@ -1,6 +1,7 @@
 #include "lsgrain/micro/analyze_run.h"
 
 #include "lsgrain/error.h"
+#include "lsgrain/io/staging_folder.h"
 #include "lsgrain/io/text_file.h"
 #include "lsgrain/io/vtp_file.h"
 #include "lsgrain/micro/force_chains.h"
@@ -13,7 +14,6 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -62,13 +62,8 @@ AnalyzeResult analyzeRun(const std::string& runDir, const AnalyzeOptions& o, con
     std::sort(files.begin(), files.end());
     AnalyzeResult r;
     r.out = o.out.empty() ? (fs::path(runDir) / "analysis").string() : o.out;
-    const fs::path out(r.out), stage = out.parent_path() / ("." + out.filename().string() + ".staging" + std::to_string(::getpid()));
-    fs::remove_all(stage);
-    fs::create_directories(stage);
-    struct Cleanup {
-        fs::path p;
-        ~Cleanup() { std::error_code ec; fs::remove_all(p, ec); }
-    } cleanup{stage};
+    StagingFolder staging(r.out);
+    const fs::path stage(staging.path());
     std::string csv = microCsvHeader(), normals = "step,stage,eps1,cos_theta_from,cos_theta_to,azimuth_from_deg,azimuth_to_deg,density\n";
     std::map<std::string, double> crit;
     std::vector<std::string> order;
@@ -105,9 +100,7 @@ AnalyzeResult analyzeRun(const std::string& runDir, const AnalyzeOptions& o, con
     writeTextFile((stage / "normals.csv").string(), normals);
     writeTextFile((stage / "summary.json").string(), j.dump(2) + "\n");
     if (o.vtk) writePvd((stage / "force_chains.pvd").string(), pvd);
-    // Replace the previous analysis as a whole.
-    fs::remove_all(out);
-    fs::rename(stage, out);
+    staging.commitReplacing();  // the previous analysis goes as a whole
     return r;
 }
 
