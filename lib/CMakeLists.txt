@@ -118,7 +118,7 @@ install(DIRECTORY lsgrain DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING
         PATTERN "shape_json.h" EXCLUDE PATTERN "triaxial_run_impl.h" EXCLUDE)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/lsgrain/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/lsgrain)
 
-# The LIGGGHTS styles (issue 16): pair lsgrain, fix lsgrain/nve, the contact-history fix, built
+# The LIGGGHTS styles: pair lsgrain, fix lsgrain/nve, the contact-history fix, built
 # where Debian's libliggghts-dev and OpenMPI are installed (scripts/setup.sh installs them).
 # LIGGGHTS's headers are flat (error.h, memory.h, version.h, ...): -iquote keeps them away from
 # <...> includes. Never define SUPERQUADRIC_ACTIVE_FLAG: Debian built without it (class layouts).

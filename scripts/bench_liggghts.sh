@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Benchmark (issue 16): LIGGGHTS with our styles (lsgrain-liggghts triaxial, 1, 2, ... ranks)
+# Benchmark: LIGGGHTS with our styles (lsgrain-liggghts triaxial, 1, 2, ... ranks)
 # against our engine (lsgrain triaxial, 1 thread) on the same triaxial run, in one invocation:
 # particle-steps/s of each, the ratio to our engine, peak memory per rank, and whether the
 # outputs are the same bytes. Weak scaling: --weak runs N particles per rank.

@@ -1,4 +1,4 @@
-"""Benchmark: the Python module's overhead on the main job's abrasion (issue 17's target: within 5 %).
+"""Benchmark: the Python module's overhead on the main job's abrasion (target: within 5 %).
 
     PYTHONPATH=build/python /usr/bin/python3 scripts/bench_python.py [build/apps/lsgrain/lsgrain] [REPEATS]
 

@@ -1,5 +1,5 @@
 #!/bin/bash
-# Triaxial benchmark (issue 6): wall time and particle-steps/s through all stages for the small
+# Triaxial benchmark: wall time and particle-steps/s through all stages for the small
 # example and for 1,000 ballast-like particles to 55 % at I <= 1e-3 (target: <= 1 h on 2 cores),
 # and an estimate for the paper's 15,000 particles from the measured per-particle-step cost.
 #   scripts/bench_triaxial.sh [OUT] [--small-only]        (~30 min on 2 cores; OUT default /tmp/lsgrain-bench-triaxial)

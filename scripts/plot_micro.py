@@ -55,7 +55,7 @@ def save(fig, path, tight=True):
 
 def qp_bodies(r):
     """q/p of the body contacts (Eq. 7) of a micro.csv row or of summary.json's critical_state:
-    q_over_p_bodies, called q_over_p by the versions before the issue-18 rename."""
+    q_over_p_bodies, called q_over_p by the versions before the rename of docs/micro.md "Two stresses"."""
     return float(r["q_over_p_bodies"] if "q_over_p_bodies" in r else r["q_over_p"])
 
 

@@ -20,8 +20,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 
 def load(run):
-    """eps1, q/p (Eq. 7 with the wall contacts: q_over_p_with_walls, q_over_p before the issue-18
-    rename) and eps_v of the shear rows of RUN/timeseries.csv."""
+    """eps1, q/p (Eq. 7 with the wall contacts: q_over_p_with_walls, q_over_p before the rename of
+    docs/micro.md "Two stresses") and eps_v of the shear rows of RUN/timeseries.csv."""
     with open(os.path.join(run, "timeseries.csv")) as f:
         rows = [r for r in csv.DictReader(f) if r["stage"] in ("1", "2")]
     qp = "q_over_p_with_walls" if rows and "q_over_p_with_walls" in rows[0] else "q_over_p"

@@ -93,7 +93,7 @@ if(TARGET lsgrain_python AND TARGET lsgrain_cli)
     "PYTHONPATH=$<TARGET_FILE_DIR:lsgrain_python>;LSGRAIN_CLI=$<TARGET_FILE:lsgrain_cli>;LSGRAIN_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
 endif()
 
-# LIGGGHTS with our styles against our engine (issue 16), on 1, 2 and 4 MPI ranks
+# LIGGGHTS with our styles against our engine, on 1, 2 and 4 MPI ranks
 # (--oversubscribe: this machine has 2 cores; OMPI_ALLOW_RUN_AS_ROOT: CI runs as root).
 if(LSGRAIN_HAVE_LIGGGHTS)
   add_executable(test_liggghts liggghts/test_liggghts.cpp liggghts/liggghts_session.cpp)

@@ -109,7 +109,7 @@ TEST_CASE("every eesd scan abraded to 30 %: the F and E distributions barely mov
     std::sort(dE.begin(), dE.end());
     std::printf("median |dF| %.3f, |dE| %.3f at 30 %% over %zu scans\n", dF[dF.size() / 2], dE[dE.size() / 2], dF.size());
     // Paper Fig. 4: "little change" of the F and E distributions of its 75 ballast particles up to
-    // 30 %, which issue 3 states as < 0.05. These 9 stones change more (median |dF| 0.052, up to
+    // 30 %, which we read as < 0.05. These 9 stones change more (median |dF| 0.052, up to
     // 0.08), and the change is resolution-converged (next test), so it belongs to the flow on these
     // shapes, not to our numerics: we assert "small against the set's spread" (F spans 0.48-0.98).
     CHECK(dF[dF.size() / 2] < 0.1);

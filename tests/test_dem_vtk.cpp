@@ -113,7 +113,7 @@ TEST_CASE("VTK snapshots: bodies in world space, contacts as lines with forces, 
 
     const Vtp bodies = readVtp((dir / "bodies_000001.vtp").string());
     const auto& P = bodies.arrays.at("points");
-    // Compact (issue 18): Float32 points, Int32 cells, zlib. Uncompressed it would hold 12 bytes a
+    // Compact: Float32 points, Int32 cells, zlib. Uncompressed it would hold 12 bytes a
     // point for each of points and velocities and 4 x 3 + 4 + 4 + 4 a triangle.
     const double fileBytes = double(std::filesystem::file_size(dir / "bodies_000001.vtp"));
     const double rawBytes = 24.0 * double(bodies.points) + 24.0 * double(bodies.polys);
@@ -174,7 +174,7 @@ TEST_CASE("VTK snapshots: bodies in world space, contacts as lines with forces, 
 TEST_CASE("VTK snapshots: the six walls of a box are drawn as its faces, spanning the box", "[dem]")
 {
     // Was: each wall a square of its face's area, centred on the bodies, so side walls stuck out of
-    // the platens of a flat box and did not meet (issue 18). Box 0.257 x 0.234 x 0.068 m, as at the
+    // the platens of a flat box and did not meet. Box 0.257 x 0.234 x 0.068 m, as at the
     // end of the small example's shear.
     const double R = 0.01;
     const auto s = test::shapeOf(*test::sphereGrid(R), 300);

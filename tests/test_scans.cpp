@@ -50,7 +50,7 @@ TEST_CASE("real scans: level set agrees with the exact polyhedral computation", 
                     fs::path(s.path).filename().c_str(), 100 * (r.mass.volume / exact.volume - 1),
                     r.indices.flakiness, exact.flakiness, r.indices.elongation, exact.elongation,
                     r.indices.alphaPDeg, exact.alphaPDeg);
-        // Acceptance limits of the foundation issue.
+        // Acceptance limits: volume within 1 %, F and E within 0.02, alpha_p within 2 deg of the exact shape.
         CHECK(r.mass.volume == Approx(exact.volume).epsilon(0.01));
         CHECK(r.indices.flakiness == Approx(exact.flakiness).margin(0.02));
         CHECK(r.indices.elongation == Approx(exact.elongation).margin(0.02));

@@ -64,7 +64,7 @@ TEST_CASE("ellipsoid (2, 1, 0.5): F and E within 1 %", "[shape]")
 TEST_CASE("cube: alpha_p matches the analytic face mean within 1 degree", "[shape]")
 {
     const double exact = cubeAlphaDeg();
-    CHECK(exact == Approx(36.05).margin(0.01));  // the figure, from the integral above
+    CHECK(exact == Approx(36.05).margin(0.01));  // 36.05 deg, from the integral above
     const auto r = measure(test::box(0.02, 0.02, 0.02, 4));
     std::printf("cube N=50: alpha_p %.3f deg (analytic %.3f), volume error %+.3f %%, sphericity %.4f\n",
                 r.indices.alphaPDeg, exact, 100 * (r.mass.volume / 6.4e-5 - 1), r.indices.sphericity);

@@ -178,7 +178,7 @@ TEST_CASE("triaxial: a run stopped mid-shear and resumed ends identical to an un
     CHECK(names.size() > 6);
     CHECK(partFiles == int(names.size()));
     CHECK(differ == 0);
-    // Bodies with every contact snapshot (issue 18): each snapshot's time is a bodies.pvd time, so
+    // Bodies with every contact snapshot: each snapshot's time is a bodies.pvd time, so
     // analyze's force chains and the bodies agree on ParaView's time slider; resume keeps the series.
     const std::string pvd = readAll(d / "whole" / "vtk" / "bodies.pvd");
     std::set<std::string> times;

@@ -1,4 +1,4 @@
-// Triaxial set-up and resume errors (issue 19): every failing check runs before the run folder
+// Triaxial set-up and resume errors: every failing check runs before the run folder
 // exists; the checkpoint carries a checksum and the config it ran (a changed friction is refused,
 // a changed output cadence is not); flipped bytes are refused; the config's body count is bounded.
 #include "dem_support.h"
@@ -66,7 +66,7 @@ TEST_CASE("triaxial set-up: every failing check runs before the run folder exist
         INFO(m);
         CHECK(oneLine(m));
         CHECK(m.find(what) != std::string::npos);
-        CHECK_FALSE(fs::exists(run));  // not even an empty folder (issue 19: header-only CSVs)
+        CHECK_FALSE(fs::exists(run));  // not even an empty folder, nor header-only CSVs
     };
     TriaxialConfig unstable = c;
     unstable.timeStepFactor = 1.9;  // above 2/omega of a sphere (1.07 sqrt(m/k))

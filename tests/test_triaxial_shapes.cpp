@@ -90,7 +90,7 @@ TEST_CASE("triaxial: fresh ballast shapes are stronger than abraded ones and tha
     CHECK(double(f.at("critical_state").at("e_c")) > double(a.at("critical_state").at("e_c")));  // Fig. 10b
     CHECK(double(f.at("e0")) > double(a.at("e0")));
     CHECK(double(f.at("max_inertial_number")) < 1.5e-3);
-    // Micromechanics of the same runs (issue 7) from their contact snapshots.
+    // Micromechanics of the same runs (paper section 5) from their contact snapshots.
     std::map<std::string, nlohmann::json> micro;
     for (const auto& [name, dir] : {std::pair{"fresh", root / "fresh"}, {"abraded 30 %", root / "abraded_run"}, {"spheres", root / "spheres"}}) {
         const AnalyzeResult r = analyzeRun(dir.string());

@@ -1,4 +1,4 @@
-# lsgrain-liggghts: the LIGGGHTS driver with our styles (issue 16), where LIGGGHTS is installed.
+# lsgrain-liggghts: the LIGGGHTS driver with our styles, where LIGGGHTS is installed.
 if(LSGRAIN_HAVE_LIGGGHTS)
   add_executable(lsgrain_liggghts_driver main.cpp)
   set_target_properties(lsgrain_liggghts_driver PROPERTIES OUTPUT_NAME lsgrain-liggghts)

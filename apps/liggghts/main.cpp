@@ -1,4 +1,4 @@
-// lsgrain-liggghts: LIGGGHTS 3.8 with lsgrain's styles registered (issue 16).
+// lsgrain-liggghts: LIGGGHTS 3.8 with lsgrain's styles registered.
 //   mpirun -np N lsgrain-liggghts -in in.script ...     as the `liggghts` executable (LIGGGHTS-PUBLIC
 //       3.8.0 src/main.cpp): the same arguments (-in, -var, -log, -echo, ...) and signal handlers
 //       (SIGINT/SIGTERM end the run, SIGUSR1 writes a restart), plus pair_style lsgrain, fix

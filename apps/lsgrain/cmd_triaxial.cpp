@@ -61,7 +61,7 @@ void addTriaxialCommand(CLI::App& app)
     cmd->callback([config, out, resume] {
         try {
             runTriaxial(*config, *out, *resume);
-        } catch (const std::filesystem::filesystem_error& e) {  // one line naming the path, exit 1 (issue 19)
+        } catch (const std::filesystem::filesystem_error& e) {  // one line naming the path, exit 1
             throw Error((e.path1().empty() ? *out : e.path1().string()) + ": " + e.code().message());
         } catch (const std::bad_alloc&) {
             throw Error(*out + ": out of memory (fewer bodies, nodes or a coarser resolution)");

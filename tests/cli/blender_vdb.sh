@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Blender opens what `lsgrain abrade` writes (issue 18, item 9; docs/dcc.md): headless Blender
+# Blender opens what `lsgrain abrade` writes (docs/dcc.md): headless Blender
 # imports the .vdb, lists every level's grid, and meshes A30.0 as docs/dcc.md says. The mesh must be
 # ours (lsgrain vdb2mesh, the same OpenVDB mesher) moved by Blender's half voxel: the same vertex
 # count, the same enclosed volume, the bounding box shifted by +0.5 voxel on every axis.

@@ -117,7 +117,7 @@ mv "$R/version.bin" "$R/contacts/contacts_0000000100.bin"
 expect_error "analyze version"       "contacts_0000000100.bin: contact snapshot format version 9" analyze "$R" --out "$work/out/an"
 expect_error "analyze no run"        "no contacts/ folder"                              analyze "$work/nowhere" --out "$work/out/an"
 
-# Issue 19 regressions. Exit codes: a bad option is 1 (CLI11's own codes were 104-114).
+# Option and exit-code errors. Exit codes: a bad option is 1 (CLI11's own codes were 104-114).
 for args in "shape" "shape $good --bogus" "abrade $good" "mesh2vdb $good" "vdb2mesh" "--threads x shape $good" "nosuchcommand"; do
   # shellcheck disable=SC2086
   "$bin" $args >/dev/null 2>"$work/stderr"; rc=$?

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# lsgrain triaxial errors (issue 19): each case exits 1 with ONE stderr line naming the file or
+# lsgrain triaxial errors: each case exits 1 with ONE stderr line naming the file or
 # folder and the problem, and leaves no file behind (nothing is created before every check has
 # passed); a resume with a changed config or a corrupt checkpoint is refused and changes nothing.
 # usage: errors_triaxial.sh LSGRAIN WORKDIR

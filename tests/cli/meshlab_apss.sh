@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Our APSS curvature (lsgrain asperity) against MeshLab's own "Colorize curvature (APSS)"
 # (meshlabserver under xvfb-run, every parameter listed in the .mlx) on the shared eesd scans:
-# per particle, median curvature within 5 % and concave fraction within 0.03 (issue 4).
+# per particle, median curvature within 5 % and concave fraction within 0.03.
 # Skips (exit 77) with a message where meshlabserver, xvfb-run or ../shared is absent.
 # usage: meshlab_apss.sh LSGRAIN_BINARY SOURCE_DIR [SCAN...]
 set -euo pipefail

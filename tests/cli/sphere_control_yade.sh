@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Sphere control case against YADE's plain-sphere DEM on the identical protocol (issue 6,
-# scripts/reference/sphere_control.sh): 300 spheres of radii 8-12 mm, frictionless compression to
+# Sphere control case against YADE's plain-sphere DEM on the identical protocol
+# (scripts/reference/sphere_control.sh): 300 spheres of radii 8-12 mm, frictionless compression to
 # 100 kPa, shear with mu = 0.5 to eps1 = 0.55 between frictionless walls. Asserts the critical state
 # (means over eps1 >= 0.4) of the two codes: |phi_c difference| <= 3 deg and |e_c difference| <= 0.05.
 # Tolerances: single specimens this small scatter: measured, the codes differ by 1.7 deg and 0.025

@@ -21,7 +21,7 @@ if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
 else
   echo "note: python3-matplotlib absent, figures not checked"
 fi
-# The per-vertex curvature as the tools read it (issue 18, item 1): MeshLab reads only the PLY's
+# The per-vertex curvature as the tools read it: MeshLab reads only the PLY's
 # quality and colours, ParaView only the .vtp's point arrays.
 ply=$out/meshes/ballast_000_A10.0.ply; vtp=$out/meshes/ballast_000_A10.0.vtp
 [ -s "$vtp" ] || fail "missing ${vtp#$out/}"

@@ -1,5 +1,5 @@
 // LiggghtsSession: one in-process LIGGGHTS instance with lsgrain's styles, for the tests that
-// compare it with our engine (issue 16). Bodies are placed by tag (body k = tag k + 1) with their
+// compare it with our engine. Bodies are placed by tag (body k = tag k + 1) with their
 // exact state written into the atom arrays; state() gathers every body's state on every rank.
 #pragma once
 #include "lsgrain/dem/rigid_body.h"

@@ -1,4 +1,4 @@
-// LIGGGHTS with pair lsgrain and fix lsgrain/nve against our engine (issue 16 acceptance), run
+// LIGGGHTS with pair lsgrain and fix lsgrain/nve against our engine, run
 // under mpirun with 1, 2 and 4 ranks (tests/CMakeLists.txt):
 //   test_liggghts pair DIR ASSETS        two bodies in a fixed pose (each on its own rank when
 //                                        there are two): force and torque equal our engine's within

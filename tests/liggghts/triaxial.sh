@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# lsgrain-liggghts triaxial against lsgrain triaxial (issue 16 item 4), a 48-particle test to
+# lsgrain-liggghts triaxial against lsgrain triaxial, a 48-particle test to
 # eps1 = 3 %: the outputs (timeseries.csv, summary.json, micro.csv, contacts/, vtk/) are the same
 # bytes on 1, 2 and 4 ranks; a run killed (SIGKILL) mid-shear resumes from its last checkpoint
 # (checkpoint.bin + liggghts/restart_STEP.bin) to the same bytes; SIGUSR1 stops it with a checkpoint;

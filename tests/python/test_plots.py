@@ -1,4 +1,4 @@
-"""What the figure scripts draw (issue 18 item 4): scripts/plot_micro.py (fig13, fig16, rose),
+"""What the figure scripts draw: scripts/plot_micro.py (fig13, fig16, rose),
 scripts/plot_triaxial.py (fig9) and scripts/plot_study.py (fig1a), on small synthetic tables in the
 formats the C++ writers produce (docs/micro.md, docs/triaxial.md, docs/study.md).
 
@@ -31,7 +31,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 SCRIPTS = Path(os.environ.get("LSGRAIN_PLOT_SCRIPTS", Path(__file__).resolve().parents[2] / "scripts"))
 GROUPS = ["0_10", "10_20", "20_30", "30_40", "40_50", "50_60", "60_70", "70_80"]
 EPS1_NAMES = ("ε1", "eps1", "\\varepsilon_1")
-# The columns renamed in issue 18 (docs/micro.md "Two stresses"): runs written before still plot.
+# The columns renamed when the two stresses were told apart (docs/micro.md "Two stresses"): runs
+# written before still plot.
 BEFORE_RENAME = {"p_bodies_Pa": "p_Pa", "q_bodies_Pa": "q_Pa", "q_over_p_bodies": "q_over_p",
                  "p_with_walls_Pa": "p_Pa", "q_with_walls_Pa": "q_Pa", "q_over_p_with_walls": "q_over_p"}
 RENAMED = True  # the tables' default names: the current writers'
@@ -348,7 +349,7 @@ def test_fig1a_ticks_are_plain_millimetres(tmp_path, saved, grading):
 
 
 def test_runs_written_before_the_column_rename_still_plot(tmp_path, saved):
-    """micro.csv, summary.json and timeseries.csv with q_over_p (before issue 18's names): q/p drawn."""
+    """micro.csv, summary.json and timeseries.csv with q_over_p (the names before the rename): q/p drawn."""
     run = make_run(tmp_path / "micro", renamed=False)
     script("plot_micro").main([str(run), "--out", str(tmp_path / "figs")])
     want = [r["q_over_p_bodies"] for r in micro_rows()[1:]]

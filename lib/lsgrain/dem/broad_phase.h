@@ -1,4 +1,4 @@
-// BroadPhase: candidate body pairs for LS-DEM (issue 5, item 2): bounding spheres binned in a
+// BroadPhase: candidate body pairs for LS-DEM: bounding spheres binned in a
 // uniform cell grid, pairs kept with a Verlet skin, and the list rebuilt only when some body has
 // moved more than half the skin since the last build (then no pair can have come within contact
 // range unseen). Pairs (i < j) in a fixed order: deterministic. Units: m.

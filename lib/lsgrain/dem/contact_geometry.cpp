@@ -22,7 +22,7 @@ void addNode(NodeSums& out, double w, double d, const Eigen::Vector3d& n, const 
 
 // The penetrating nodes of one query, added to the sums in node order: which nodes a node list
 // holds, and in what order, depends on when it was built; the penetrating ones do not. So a
-// contact's sums are a function of the poses alone, bit for bit (issue 16: both hosts agree).
+// contact's sums are a function of the poses alone, bit for bit, in every host (Simulation, the LIGGGHTS pair style).
 class Penetrating {
 public:
     void add(std::uint32_t index, double w, double d, const Eigen::Vector3d& n, const Eigen::Vector3d& p)

@@ -1,4 +1,4 @@
-// Node-to-surface contact geometry for LS-DEM (paper section 4.1, Fig. 7; issue 5, item 3). The
+// Node-to-surface contact geometry for LS-DEM (paper section 4.1, Fig. 7). The
 // surface nodes of one body, placed in the other body's frame, sample its level set (trilinear,
 // through an accessor): a node with phi < 0 penetrates by d = -phi along n = grad phi / |grad phi|
 // (world). Sums over the penetrating nodes, each with a weight w (1 per node, or its area), are

@@ -1,4 +1,4 @@
-// Contact laws for LS-DEM (issue 5, item 4; paper section 4.1: "a linear spring-viscous damping
+// Contact laws for LS-DEM (paper section 4.1: "a linear spring-viscous damping
 // force model"). A law turns a contact's node sums (dem/contact_geometry.h) and the relative
 // velocity at the contact point into a force and moment, keeping its per-contact history (the
 // incremental tangential spring). Laws are swappable: Simulation holds a ContactLaw.

@@ -1,5 +1,5 @@
-// One LS-DEM contact, evaluated for any host (paper section 4.1; issue 16 item 0): our Simulation
-// and the LIGGGHTS pair style (apps/liggghts) call these same functions, so the physics has one
+// One LS-DEM contact, evaluated for any host (paper section 4.1): our Simulation
+// and the LIGGGHTS pair style (liggghts/pair_lsgrain.h) call these same functions, so the physics has one
 // copy. Inputs: the two bodies' shapes, states and poses (or a body and a wall plane), the law,
 // dt, and the contact's two pieces of kept state:
 //  - ContactHistory (dem/contact_law.h): the tangential spring and the sliding flag, 4 numbers in

@@ -1,4 +1,4 @@
-// Body and its time integration (issue 5, item 6): a Body is only its state; the shape (mass,
+// Body and its time integration: a Body is only its state; the shape (mass,
 // principal inertia) is shared. Translation: velocity Verlet (kick-drift-kick with the caller's
 // force at the half steps). Rotation: the full rigid-body Euler equations in the principal frame,
 // integrated by the symplectic splitting of the free rotation into exact rotations about the

@@ -1,4 +1,4 @@
-// ServoWall: a stress-controlled wall (issue 6; the paper's servo-controlled boundaries). Each
+// ServoWall: a stress-controlled wall (the paper's servo-controlled boundaries). Each
 // step it sets the wall's velocity along its normal from the stress error,
 //   v = alpha (sigma_target - sigma) A / (k_w dt),   |v| <= maxSpeed,
 // where k_w is the summed normal stiffness of the contacts on the wall (N/m; at least `minStiffness`

@@ -1,4 +1,4 @@
-// Simulation: the LS-DEM engine (paper section 4.1; issue 5). Shapes are shared, bodies are state,
+// Simulation: the LS-DEM engine (paper section 4.1). Shapes are shared, bodies are state,
 // walls are planes under external control; a ContactLaw gives the forces. One step() is velocity
 // Verlet (dem/rigid_body.h): half kick, drift, forces at the new positions, half kick. Forces are
 // computed per contact in parallel (TBB; dem/pair_contact.h, the same code LIGGGHTS runs) and summed onto bodies serially in the contact list's

@@ -1,4 +1,4 @@
-// randomSpecimen: a loose specimen for LS-DEM (issue 6, item 2): bodies placed one by one at
+// randomSpecimen: a loose specimen for LS-DEM (paper section 4.2): bodies placed one by one at
 // uniformly random positions in a cube centred at the origin, each bounding sphere inside the cube
 // and clear of all others (random sequential addition), with uniformly random orientations
 // (Shoemake's quaternions), at rest. Deterministic for a seed on every platform. Units: m.

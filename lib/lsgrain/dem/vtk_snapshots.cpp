@@ -121,7 +121,7 @@ void VtkSnapshots::write(const Simulation& sim)
         std::vector<double> xyz, stress;
         std::vector<std::int64_t> conn, offs;
         // Walls that close an axis-aligned box (the triaxial cell) are drawn as the box's faces, each
-        // spanning the current box between the other walls (issue 18); any other wall as a square.
+        // spanning the current box between the other walls; any other wall as a square.
         Eigen::Vector3d boxLo, boxHi;
         const bool box = axisAlignedBox(sim.walls(), boxLo, boxHi);
         for (const Wall& w : sim.walls()) {

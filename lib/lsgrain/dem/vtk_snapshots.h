@@ -1,4 +1,4 @@
-// VtkSnapshots: LS-DEM states for ParaView (issue 5, item 8). Each write() adds, in `dir`:
+// VtkSnapshots: LS-DEM states for ParaView. Each write() adds, in `dir`:
 //  bodies_NNNNNN.vtp   every body's surface mesh placed in world space (cell data: body, shape;
 //                      point data: velocity, m/s), compact (Float32, zlib: io/vtp_file.h),
 //  contacts_NNNNNN.vtp one polyline per contact, centroid a -> contact point -> centroid b (or the

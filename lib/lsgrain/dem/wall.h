@@ -1,4 +1,4 @@
-// Wall: a rigid plane for LS-DEM (issue 5, item 5; six of them make the paper's box). Bodies touch
+// Wall: a rigid plane for LS-DEM (six of them make the paper's box). Bodies touch
 // it through node-to-plane contact (dem/contact_geometry.h). Its position and velocity are under
 // external control (a caller, or a controller such as a servo, sets `velocity` or moves `point`);
 // the simulation moves it by velocity * dt each step and reports the force the bodies exert on it.

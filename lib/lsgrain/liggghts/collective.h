@@ -1,4 +1,4 @@
-// Collective error handling for the LIGGGHTS styles (issue 16): every rank runs a check, and all
+// Collective error handling for the LIGGGHTS styles: every rank runs a check, and all
 // ranks learn the lowest failing rank's message, so that rank 0 prints one ERROR line through
 // error->all and every rank exits cleanly (error->one would abort the job from one rank).
 #pragma once

@@ -1,4 +1,4 @@
-// FixLsgrainNve: our engine's integrator inside LIGGGHTS (issue 16 item 2): velocity Verlet for
+// FixLsgrainNve: our engine's integrator inside LIGGGHTS: velocity Verlet for
 // translation and the symplectic splitting of dem/rigid_body.h for rotation, with the shape's
 // mass and principal moments (pair lsgrain's library), Cundall's local damping and global
 // damping as in Simulation::step. State: x, v, the ellipsoid bonus's quaternion and omega (world,

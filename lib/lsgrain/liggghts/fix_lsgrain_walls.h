@@ -1,4 +1,4 @@
-// FixLsgrainWalls: rigid planes against level-set bodies inside LIGGGHTS (issue 16 item 3), by
+// FixLsgrainWalls: rigid planes against level-set bodies inside LIGGGHTS, by
 // dem/pair_contact.h's evaluateBodyWall (our engine's code) with pair lsgrain's law and margin.
 // Each plane moves at its velocity (m/s) or under a servo (dem/servo_wall.h: sigma on AREA); every
 // rank gets every wall contact (MPI_Allgatherv) and sums the wall forces, contact counts and

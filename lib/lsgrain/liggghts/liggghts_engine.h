@@ -1,4 +1,4 @@
-// LiggghtsEngine: a triaxial run's bodies stepped by LIGGGHTS over MPI (issue 16 item 4),
+// LiggghtsEngine: a triaxial run's bodies stepped by LIGGGHTS over MPI,
 // behind triaxial/triaxial_engine.h, so `lsgrain-liggghts triaxial CONFIG --out DIR` runs our
 // protocol, recorder, outputs and checkpoints (TriaxialRun) with LIGGGHTS's domain decomposition,
 // neighbour lists, ghost exchange, contact history and restart files.

@@ -1,4 +1,4 @@
-// PairLsgrain: LS-DEM contacts between level-set bodies inside LIGGGHTS 3.8 (issue 16 item 1).
+// PairLsgrain: LS-DEM contacts between level-set bodies inside LIGGGHTS 3.8.
 // It calls lib/lsgrain/dem/pair_contact.h, the same code as our Simulation: one copy of the
 // physics. Bodies are atoms of `atom_style hybrid granular ellipsoid`: x, v, the ellipsoid
 // bonus's quaternion (body -> world, LIGGGHTS order w x y z), omega (world angular velocity,

@@ -1,4 +1,4 @@
-// analyzeRun: the micromechanics of a triaxial run folder (issue 7, item 6; `lsgrain analyze`),
+// analyzeRun: the micromechanics of a triaxial run folder (paper section 5; `lsgrain analyze`),
 // from its contact snapshots (RUN/contacts/contacts_STEP.bin, micro/contact_snapshot.h), while
 // the run goes on or after it ended. Writes, staged in a hidden folder and renamed together into
 // `out` (default RUN/analysis):

@@ -1,4 +1,4 @@
-// Fabric tensors and the stress-force-fabric decomposition of q/p (issue 7, item 4; paper Eq. 11).
+// Fabric tensors and the stress-force-fabric decomposition of q/p (paper Eq. 11).
 // Inputs: a contact snapshot; body-body contacts only (as Eq. 7). Per contact: unit normal n
 // (b -> a), branch l = x_a - x_b, its length along the normal ell = l.n, the force f on a with
 // f_n = f.n and f_t = f - f_n n. Following Ouadfel & Rothenburg (2001) and Guo & Zhao (2013):

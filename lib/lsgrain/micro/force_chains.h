@@ -1,4 +1,4 @@
-// Force chains for ParaView (issue 7, item 5; paper Fig. 16): one segment per contact branch,
+// Force chains for ParaView (paper Fig. 16): one segment per contact branch,
 // body centroid -> contact point, cell data f_n (N) and f_n / mean f_n over the body-body
 // contacts; wall contacts are left out. Written atomically as .vtp.
 #pragma once

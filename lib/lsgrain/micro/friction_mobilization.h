@@ -1,4 +1,4 @@
-// Friction mobilization (issue 7, item 3; paper section 5.3). Over the body-body contacts with a
+// Friction mobilization (paper section 5.3). Over the body-body contacts with a
 // positive normal force: I_m = mean|f_t| / mean|f_n| (the paper's text) and mean(|f_t|/|f_n|)
 // (its Fig. 15 caption), both <= mu_p; and the fraction of those contacts that slide.
 #pragma once

@@ -1,4 +1,4 @@
-// MicroMeasures: every micromechanical measure of one contact snapshot (issue 7), and the table
+// MicroMeasures: every micromechanical measure of one contact snapshot (paper section 5), and the table
 // row they make (micro.csv, written by the triaxial run as it goes and by analyzeRun afterwards).
 #pragma once
 #include "lsgrain/micro/contact_snapshot.h"

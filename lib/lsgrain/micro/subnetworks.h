@@ -1,4 +1,4 @@
-// Contact subnetworks by contact deviation angle (issue 7, item 2; paper section 5.2, Eq. 8-10).
+// Contact subnetworks by contact deviation angle (paper section 5.2, Eq. 8-10).
 // Inputs: a contact snapshot (micro/contact_snapshot.h). Each body-body contact has two branches,
 // one per body: the centroid-to-contact vector r and the force f on that body. alpha_c is the angle
 // between r and that body's outward contact normal (Fig. 12; 0 for a sphere). Branches are grouped

@@ -1,4 +1,4 @@
-// runTriaxialStudy: the paper's study as one call (section 5; issue 15). The fresh shape set is
+// runTriaxialStudy: the paper's study as one call (section 5). The fresh shape set is
 // abraded once to every level (abradeFiles, into DIR/abrasion; or an `lsgrain abrade` folder is
 // reused), then each level runs the same triaxial test (same seed, count and protocol, the shapes
 // being that level's grids) in its own run folder DIR/A20.0/ and is analysed (analyzeRun), and

@@ -1,4 +1,4 @@
-// Triaxial checkpoint file (issue 19): a header with a format mark, the payload's size and its
+// Triaxial checkpoint file: a header with a format mark, the payload's size and its
 // 64-bit FNV-1a checksum, checked before anything is used; and, first in the payload, the config
 // values a resume must keep (canonical text, with its hash), so that `--resume` with a changed
 // friction or stiffness is refused instead of continuing as if unchanged. Layout:

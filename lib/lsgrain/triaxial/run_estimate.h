@@ -1,4 +1,4 @@
-// Checks a triaxial run makes before it writes anything (issue 19): the run folder (not a file, its
+// Checks a triaxial run makes before it writes anything: the run folder (not a file, its
 // nearest existing parent writable) and an up-front estimate of the memory and time a config needs,
 // compared with the machine's available memory. Units: bytes, s.
 #pragma once

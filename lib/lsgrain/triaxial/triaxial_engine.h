@@ -1,4 +1,4 @@
-// TriaxialEngine: another engine that steps a triaxial run's bodies (issue 16 item 4), e.g.
+// TriaxialEngine: another engine that steps a triaxial run's bodies, e.g.
 // LIGGGHTS over MPI (lib/lsgrain/liggghts/liggghts_engine.h). TriaxialRun keeps one copy of the
 // protocol, the recorder, the outputs and the checkpoint; the engine steps the bodies and the six
 // walls of the box (servo on sigma_0 with the box's face areas, as TriaxialRun does per step) and

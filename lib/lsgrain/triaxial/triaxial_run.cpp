@@ -65,7 +65,7 @@ void TriaxialRun::Impl::placeSpecimen(const std::vector<int>& which, double L)
 
 void TriaxialRun::Impl::build(bool resume)
 {
-    // Every check that can fail comes before the first file (issue 19): folder, checkpoint,
+    // Every check that can fail comes before the first file: folder, checkpoint,
     // shapes, memory, the time step's stability and initial overlaps (computeForces).
     checkRunFolder(dir);
     const std::string cpPath = dir + "/checkpoint.bin";
@@ -162,7 +162,7 @@ TriaxialRun::TriaxialRun(const TriaxialConfig& config, std::string dir, bool res
     m_->c = config, m_->dir = std::move(dir), m_->cb = callbacks, m_->setup = setup;
     try {
         m_->build(resume);
-    } catch (const std::filesystem::filesystem_error& e) {  // an Error naming the path, not "internal error" (issue 19)
+    } catch (const std::filesystem::filesystem_error& e) {  // an Error naming the path, not "internal error"
         throw Error(fsMessage(e, m_->dir));
     } catch (const std::bad_alloc&) {
         throw Error(m_->dir + ": out of memory while " + m_->stage + " (fewer bodies, nodes or a coarser resolution)");
@@ -240,7 +240,7 @@ void TriaxialRun::runSteps()
         const long n = sim.steps();
         if (n % m.c.outputEvery == 0) m.writeRow();
         // Bodies with every contact snapshot, so the force chains analyze draws from them always have
-        // their bodies at the same time in ParaView (issue 18).
+        // their bodies at the same time in ParaView.
         if ((m.c.vtkEvery > 0 && n % m.c.vtkEvery == 0) || (m.c.contactsEvery > 0 && n % m.c.contactsEvery == 0)) m.snapshot();
         if (m.st.stage == 0 && n % 100 == 0 && m.compressed()) {
             m.writeRow();

@@ -1,4 +1,4 @@
-// TriaxialRun: the paper's numerical experiment (section 4.2, Eq. 7; issue 6) on the LS-DEM engine.
+// TriaxialRun: the paper's numerical experiment (section 4.2, Eq. 7) on the LS-DEM engine.
 // Stages: specimen (random loose packing in a cube of six walls), isotropic compression
 // (mu = 0, servo walls to sigma_0 until E_k < ratio kn D50^2 per particle and every wall within
 // the tolerance), drained true-triaxial shear (mu_p, top wall at a constant axial strain rate,
@@ -45,7 +45,7 @@ struct TriaxialSetup {
 class TriaxialRun {
 public:
     /// Builds the specimen (or, with resume, restores the checkpoint in `dir`). Every check that can
-    /// fail runs before the run folder or any file is created (issue 19): the config's shapes, the
+    /// fail runs before the run folder or any file is created: the config's shapes, the
     /// run folder (not a file, writable), the memory estimate, the time step's stability and initial
     /// overlaps; on resume the checkpoint's checksum and config (checkpoint_guard.h). Throws
     /// lsgrain::Error naming the file or folder; filesystem errors and std::bad_alloc come as one too.
