@@ -75,6 +75,13 @@ add_test(NAME long:reference.sphere_control_yade COMMAND bash ${CMAKE_CURRENT_SO
 set_tests_properties(long:reference.sphere_control_yade PROPERTIES LABELS long SKIP_RETURN_CODE 77)
 endif()
 
+# docs/architecture.md's layer table and OpenVDB list against every #include line (no build needed).
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME architecture COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_architecture.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(architecture PROPERTIES LABELS unit)
+endif()
+
 # find_package(lsgrain) from a user's project: install to a scratch prefix, build a consumer.
 add_test(NAME install.consumer COMMAND ${CMAKE_COMMAND}
   -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
