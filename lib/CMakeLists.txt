@@ -66,6 +66,8 @@ add_library(lsgrain
   lsgrain/triaxial/triaxial_recorder.cpp
   lsgrain/triaxial/triaxial_run_state.cpp
   lsgrain/triaxial/triaxial_result.cpp
+  lsgrain/triaxial/effective_config.cpp
+  lsgrain/triaxial/output_ledger.cpp
   lsgrain/triaxial/checkpoint_guard.cpp lsgrain/triaxial/run_estimate.cpp lsgrain/triaxial/triaxial_specimen.cpp
   lsgrain/io/vtp_file.cpp
   lsgrain/io/vtp_surface.cpp

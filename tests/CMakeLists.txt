@@ -29,6 +29,8 @@ add_executable(lsgrain_tests
   test_triaxial.cpp
   test_triaxial_shapes.cpp
   test_triaxial_errors.cpp
+  test_triaxial_keys.cpp
+  test_triaxial_outputs.cpp
   test_micro.cpp
   test_fuzz_regressions.cpp
   test_reliability.cpp

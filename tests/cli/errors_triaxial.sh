@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# lsgrain triaxial errors (issue 19): each case exits 1 with ONE stderr line naming the file or
+# lsgrain triaxial errors: each case exits 1 with ONE stderr line naming the file or
 # folder and the problem, and leaves no file behind (nothing is created before every check has
 # passed); a resume with a changed config or a corrupt checkpoint is refused and changes nothing.
 # usage: errors_triaxial.sh LSGRAIN WORKDIR
@@ -92,6 +92,38 @@ sed 's/^every = 100$/every = 200/' "$W/good.toml" > "$W/cadence.toml"
 "$bin" triaxial "$W/cadence.toml" --out "$W/run" --resume >/dev/null 2>"$W/stderr" &
 pid=$!; sleep 3; kill -INT $pid; wait $pid; rc=$?
 if [ $rc -eq 130 ] && grep -q "interrupted at step" "$W/stderr"; then ok "resume with a changed output cadence"; else bad "resume cadence: exit $rc, $(cat "$W/stderr")"; fi
+
+# Values a run would not use are refused with the key, before anything is written.
+config e0 "$tail_cfg" && sed -i 's/^restitution = 0.5$/restitution = 0.0/' "$W/e0.toml"
+expect_error "restitution 0"       "e0.toml: contact.restitution: must lie in \\(0, 1\\], got 0" "$W/run2" triaxial "$W/e0.toml" --out "$W/run2"
+config both "$tail_cfg" && sed -i 's/^restitution = 0.5$/restitution = 0.5\ndamping_ratio = 0.3/' "$W/both.toml"
+expect_error "restitution and damping" "both.toml: contact.damping_ratio: give contact.restitution or contact.damping_ratio, not both" "$W/run2" triaxial "$W/both.toml" --out "$W/run2"
+config ks0 "$tail_cfg" && sed -i 's/^restitution = 0.5$/restitution = 0.5\nks = 0.0/' "$W/ks0.toml"
+expect_error "ks 0"                "ks0.toml: contact.ks: must lie in \\(0, " "$W/run2" triaxial "$W/ks0.toml" --out "$W/run2"
+config strain0 "$tail_cfg" && sed -i 's/^strain_rate = 0.0005$/strain_rate = 0.0005\naxial_strain = 0.0/' "$W/strain0.toml"
+expect_error "axial_strain 0"      "strain0.toml: shear.axial_strain: must lie in \\(0, " "$W/run2" triaxial "$W/strain0.toml" --out "$W/run2"
+config dens "$tail_cfg" && sed -i 's/^density_scaling = 100.0$/density_scaling = 1e12/' "$W/dens.toml"
+expect_error "density_scaling names the key" "dens.toml: integration.density_scaling: shapes.density x density_scaling = 2.7e\\+15" "$W/run2" triaxial "$W/dens.toml" --out "$W/run2"
+
+# A short run that ends: its folder holds the effective config (every value, defaults included),
+# summary.json too, and one warning line names the tables taken from defaults.
+short='[shear]\nstrain_rate = 0.05\naxial_strain = 0.02\n[specimen]\nsolid_fraction = 0.04\n[contact]\nmode = "deepest"\nrestitution = 0.5\n[output]\nevery = 100\ncheckpoint_every = 500\n[integration]\ndensity_scaling = 100.0'
+config short "$short"
+"$bin" -j 2 triaxial "$W/short.toml" --out "$W/s1" >/dev/null 2>"$W/stderr" || bad "short run: $(cat "$W/stderr")"
+n=$(grep -c 'short.toml: \[isotropic\], \[servo\] not in the file: taken from defaults' "$W/stderr")
+[ "$n" -eq 1 ] && ok "one line names the defaulted tables" || bad "defaulted tables: $n lines: $(cat "$W/stderr")"
+if grep -q '^alpha = 0.05$' "$W/s1/effective_config.toml" 2>/dev/null && grep -q '^# damping_ratio: set by restitution' "$W/s1/effective_config.toml" &&
+   grep -q '"servo": {' "$W/s1/summary.json"; then ok "effective config in the run folder and summary.json"
+else bad "effective config: $(ls "$W/s1"; head -c 300 "$W/s1/summary.json")"; fi
+# Same state, same checkpoint bytes (no padding or uninitialised memory in it), with 2 threads.
+"$bin" -j 2 triaxial "$W/short.toml" --out "$W/s2" >/dev/null 2>&1
+if cmp -s "$W/s1/checkpoint.bin" "$W/s2/checkpoint.bin"; then ok "two identical runs: identical checkpoint.bin"
+else bad "two identical runs: checkpoint.bin differs in $(cmp -l "$W/s1/checkpoint.bin" "$W/s2/checkpoint.bin" | wc -l) bytes"; fi
+# Resume over damaged outputs: a cut timeseries.csv is refused (one line, nothing changed).
+cp -r "$W/s1" "$W/s3"; truncate -s 10 "$W/s3/timeseries.csv"
+before=$(cd "$W/s3" && find . -type f | sort | xargs md5sum)
+expect_error "resume over a cut timeseries.csv" "s3/timeseries.csv: 10 bytes, the checkpoint recorded [0-9]+; .*without --resume" - triaxial "$W/short.toml" --out "$W/s3" --resume
+[ "$before" = "$(cd "$W/s3" && find . -type f | sort | xargs md5sum)" ] && ok "refused damaged resume changed nothing" || bad "refused damaged resume changed the folder"
 
 chmod 755 "$W/ro"
 echo "errors_triaxial: $pass passed, $fail failed"

@@ -9,64 +9,102 @@
 #include <cstring>
 #include <istream>
 #include <ostream>
+#include <string>
+#include <type_traits>
 
 namespace lsgrain {
 namespace {
 
 constexpr std::uint64_t kMagic = 0x6c73677261696e31ull;  // "lsgrain1"
-constexpr std::uint32_t kVersion = 1;
+// 2: every record field by field, no padding (1 copied structs whole, padding bytes and all).
+constexpr std::uint32_t kVersion = 2;
 
-// Plain fixed-size data (doubles, ints, Eigen fixed-size vectors and quaternions) copied as bytes.
+// Field by field, little-endian as this machine stores them: the bytes are a function of the
+// values alone (a struct copied whole would carry its padding, whatever memory held).
 struct Out {
     std::ostream& s;
+    std::string buf;
     template <class T>
-    void pod(const T& v)
+    std::enable_if_t<std::is_arithmetic_v<T>> put(T v)
     {
-        s.write(reinterpret_cast<const char*>(&v), sizeof v);
+        char b[sizeof v];
+        std::memcpy(b, &v, sizeof v);
+        buf.append(b, sizeof v);
+        if (buf.size() >= (1u << 20)) flush();
     }
-    template <class T>
-    void vec(const std::vector<T>& v)
+    void put(bool v) { put(std::uint8_t(v)); }
+    void put(const Eigen::Vector3d& v) { put(v.x()), put(v.y()), put(v.z()); }
+    void put(const Eigen::Quaterniond& q) { put(q.x()), put(q.y()), put(q.z()), put(q.w()); }
+    void put(const std::pair<int, int>& p) { put(p.first), put(p.second); }
+    void put(const Body& b) { put(b.shape), put(b.x), put(b.q), put(b.v), put(b.w); }
+    void put(const Wall& w)
     {
-        pod(std::uint64_t(v.size()));
-        if (!v.empty()) s.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.size() * sizeof(T)));
+        put(w.point), put(w.normal), put(w.velocity), put(w.friction), put(w.area), put(w.force), put(w.contacts), put(w.stiffness);
+    }
+    void put(const ContactRecord& r)
+    {
+        put(r.a), put(r.b), put(r.point), put(r.normal), put(r.fn), put(r.ft), put(r.overlap), put(r.nodes), put(r.nodesA), put(r.sliding);
+    }
+    void put(const NearNode& n) { put(n.index), put(n.gap); }
+    void put(const ContactHistory& h) { put(h.shear), put(h.sliding); }
+    template <class T>
+    void put(const std::vector<T>& v)
+    {
+        put(std::uint64_t(v.size()));
+        for (const T& e : v) put(e);
+    }
+    void flush()
+    {
+        s.write(buf.data(), std::streamsize(buf.size()));
+        buf.clear();
     }
 };
 
 struct In {
     std::istream& s;
     template <class T>
-    void pod(T& v)
+    std::enable_if_t<std::is_arithmetic_v<T>> get(T& v)
     {
-        s.read(reinterpret_cast<char*>(&v), sizeof v);
+        char b[sizeof v];
+        s.read(b, sizeof v);
         if (!s) throw Error("simulation state: truncated");
+        std::memcpy(&v, b, sizeof v);
     }
-    // Grows in chunks as the bytes arrive: a corrupt count fails as truncated, not as a huge allocation.
+    void get(bool& v)  // only 0 and 1 are values
+    {
+        std::uint8_t c = 0;
+        get(c);
+        if (c > 1) throw Error("simulation state: corrupt (a flag reads " + std::to_string(int(c)) + ")");
+        v = c != 0;
+    }
+    void get(Eigen::Vector3d& v) { get(v.x()), get(v.y()), get(v.z()); }
+    void get(Eigen::Quaterniond& q) { get(q.x()), get(q.y()), get(q.z()), get(q.w()); }
+    void get(std::pair<int, int>& p) { get(p.first), get(p.second); }
+    void get(Body& b) { get(b.shape), get(b.x), get(b.q), get(b.v), get(b.w); }
+    void get(Wall& w)
+    {
+        get(w.point), get(w.normal), get(w.velocity), get(w.friction), get(w.area), get(w.force), get(w.contacts), get(w.stiffness);
+    }
+    void get(ContactRecord& r)
+    {
+        get(r.a), get(r.b), get(r.point), get(r.normal), get(r.fn), get(r.ft), get(r.overlap), get(r.nodes), get(r.nodesA), get(r.sliding);
+    }
+    void get(NearNode& n) { get(n.index), get(n.gap); }
+    void get(ContactHistory& h) { get(h.shear), get(h.sliding); }
+    // Grows as the entries arrive: a corrupt count fails as truncated, not as a huge allocation.
     template <class T>
-    void vec(std::vector<T>& v, std::uint64_t limit = 1ull << 32)
+    void get(std::vector<T>& v, std::uint64_t limit = 1ull << 32)
     {
         std::uint64_t n = 0;
-        pod(n);
+        get(n);
         if (n > limit) throw Error("simulation state: corrupt (a list of " + std::to_string(n) + " entries)");
         v.clear();
-        const std::size_t chunk = std::max<std::size_t>(1, (1u << 20) / sizeof(T));
-        while (v.size() < n) {
-            const std::size_t old = v.size(), k = std::min<std::size_t>(std::size_t(n) - old, chunk);
-            v.resize(old + k);
-            s.read(reinterpret_cast<char*>(v.data() + old), std::streamsize(k * sizeof(T)));
-            if (!s) throw Error("simulation state: truncated");
-        }
+        for (std::uint64_t k = 0; k < n; ++k) get(v.emplace_back());
     }
 };
 
 bool finiteVector(const Eigen::Vector3d& v) { return v.allFinite(); }
 bool unit(const Eigen::Quaterniond& q) { return q.coeffs().allFinite() && std::abs(q.norm() - 1) <= 1e-6; }
-// A bool read as bytes: only 0 and 1 are values (anything else is undefined behaviour to use).
-bool validBool(const bool& b)
-{
-    unsigned char c = 0;
-    std::memcpy(&c, &b, 1);
-    return c <= 1;
-}
 [[noreturn]] void corrupt(const std::string& what) { throw Error("simulation state: corrupt (" + what + ")"); }
 
 }  // namespace
@@ -79,20 +117,21 @@ void Simulation::setFriction(double mu)
 
 void Simulation::save(std::ostream& os) const
 {
-    Out o{os};
-    o.pod(kMagic), o.pod(kVersion);
-    o.pod(steps_), o.pod(time_), o.pod(dt_), o.pod(margin_), o.pod(elastic_), o.pod(o_.friction);
-    o.pod(std::uint8_t(started_)), o.pod(std::uint8_t(forcesValid_));
-    o.pod(broad_.skin()), o.pod(broad_.rebuilds());
-    o.vec(broad_.buildPositions()), o.vec(broad_.pairs());
-    o.vec(bodies_), o.vec(walls_), o.vec(wallPoint0_), o.vec(wallNormal0_);
-    o.vec(F_), o.vec(T_), o.vec(stiffness_), o.vec(records_);
-    o.pod(std::uint64_t(contacts_.size()));
+    Out o{os, {}};
+    o.put(kMagic), o.put(kVersion);
+    o.put(steps_), o.put(time_), o.put(dt_), o.put(margin_), o.put(elastic_), o.put(o_.friction);
+    o.put(started_), o.put(forcesValid_);
+    o.put(broad_.skin()), o.put(broad_.rebuilds());
+    o.put(broad_.buildPositions()), o.put(broad_.pairs());
+    o.put(bodies_), o.put(walls_), o.put(wallPoint0_), o.put(wallNormal0_);
+    o.put(F_), o.put(T_), o.put(stiffness_), o.put(records_);
+    o.put(std::uint64_t(contacts_.size()));
     for (const Contact& c : contacts_) {
-        o.pod(c.a), o.pod(c.b), o.vec(c.nearA), o.vec(c.nearB), o.pod(c.xa0), o.pod(c.xb0), o.pod(c.qa0), o.pod(c.qb0);
-        o.pod(std::uint8_t(c.nearValid)), o.pod(std::uint8_t(c.firstIsMaster)), o.pod(c.history);
+        o.put(c.a), o.put(c.b), o.put(c.nearA), o.put(c.nearB), o.put(c.xa0), o.put(c.xb0), o.put(c.qa0), o.put(c.qb0);
+        o.put(c.nearValid), o.put(c.firstIsMaster), o.put(c.history);
     }
-    o.pod(kMagic);
+    o.put(kMagic);
+    o.flush();
     if (!os) throw Error("simulation state: write failed");
 }
 
@@ -101,40 +140,38 @@ void Simulation::load(std::istream& is)
     In i{is};
     std::uint64_t magic = 0;
     std::uint32_t version = 0;
-    i.pod(magic);
+    i.get(magic);
     if (magic != kMagic) throw Error("simulation state: not an lsgrain checkpoint");
-    i.pod(version);
+    i.get(version);
     if (version != kVersion) throw Error("simulation state: format version " + std::to_string(version) + ", this build reads " + std::to_string(kVersion));
-    std::uint8_t started = 0, valid = 0;
+    bool started = false, valid = false;
     double skin = 0;
     long rebuilds = 0;
-    i.pod(steps_), i.pod(time_), i.pod(dt_), i.pod(margin_), i.pod(elastic_), i.pod(o_.friction);
-    i.pod(started), i.pod(valid), i.pod(skin), i.pod(rebuilds);
+    i.get(steps_), i.get(time_), i.get(dt_), i.get(margin_), i.get(elastic_), i.get(o_.friction);
+    i.get(started), i.get(valid), i.get(skin), i.get(rebuilds);
     std::vector<Eigen::Vector3d> x0;
     std::vector<std::pair<int, int>> pairs;
-    i.vec(x0), i.vec(pairs);
+    i.get(x0), i.get(pairs);
     broad_ = BroadPhase(skin);
     broad_.restore(std::move(x0), std::move(pairs), rebuilds);
-    i.vec(bodies_), i.vec(walls_), i.vec(wallPoint0_), i.vec(wallNormal0_);
-    i.vec(F_), i.vec(T_), i.vec(stiffness_), i.vec(records_);
+    i.get(bodies_), i.get(walls_), i.get(wallPoint0_), i.get(wallNormal0_);
+    i.get(F_), i.get(T_), i.get(stiffness_), i.get(records_);
     for (const Body& b : bodies_)
         if (b.shape < 0 || b.shape >= int(shapes_.size())) throw Error("simulation state: a body's shape is not in this shape library");
     std::uint64_t n = 0;
-    i.pod(n);
+    i.get(n);
     if (n > (1ull << 32)) throw Error("simulation state: corrupt contact count");
     contacts_.clear();  // grown as read, like vec()
     for (std::uint64_t k = 0; k < n; ++k) {
         Contact& c = contacts_.emplace_back();
-        std::uint8_t nv = 0, fm = 1;
-        i.pod(c.a), i.pod(c.b), i.vec(c.nearA), i.vec(c.nearB), i.pod(c.xa0), i.pod(c.xb0), i.pod(c.qa0), i.pod(c.qb0);
-        i.pod(nv), i.pod(fm), i.pod(c.history);
-        c.nearValid = nv != 0, c.firstIsMaster = fm != 0;
+        i.get(c.a), i.get(c.b), i.get(c.nearA), i.get(c.nearB), i.get(c.xa0), i.get(c.xb0), i.get(c.qa0), i.get(c.qb0);
+        i.get(c.nearValid), i.get(c.firstIsMaster), i.get(c.history);
         if (c.a < 0 || c.a >= int(bodies_.size()) || c.b >= int(bodies_.size()) || wallOfSide(c.b) >= int(walls_.size()))
             throw Error("simulation state: corrupt contact list");
     }
-    i.pod(magic);
+    i.get(magic);
     if (magic != kMagic) throw Error("simulation state: truncated or corrupt (no end mark)");
-    started_ = started != 0, forcesValid_ = valid != 0;
+    started_ = started, forcesValid_ = valid;
     // What step() relies on and a saved run always satisfies (fuzz_checkpoint found these).
     const int nb = int(bodies_.size()), nw = int(walls_.size());
     if (steps_ < 0 || !(time_ >= 0 && std::isfinite(time_)) || !(dt_ >= 0 && std::isfinite(dt_)) || (started_ && dt_ == 0))
@@ -184,7 +221,7 @@ void Simulation::load(std::istream& is)
     for (const Wall& w : walls_)
         if (!finiteVector(w.force) || !(w.stiffness >= 0 && std::isfinite(w.stiffness)) || w.contacts < 0) corrupt("a wall's forces");
     for (const ContactRecord& r : records_)
-        if (r.a < 0 || r.a >= nb || r.b >= nb || wallOfSide(r.b) >= nw || !validBool(r.sliding)) corrupt("contact records");
+        if (r.a < 0 || r.a >= nb || r.b >= nb || wallOfSide(r.b) >= nw) corrupt("contact records");
     for (std::size_t k = 0; k < contacts_.size(); ++k) {
         const Contact& c = contacts_[k];
         if (k > 0 && !(std::make_pair(contacts_[k - 1].a, contacts_[k - 1].b) < std::make_pair(c.a, c.b))) corrupt("contact order");
@@ -195,7 +232,7 @@ void Simulation::load(std::istream& is)
         for (const NearNode& m : c.nearB)
             if (m.index >= nodesB) corrupt("a contact's node list");
         if ((c.nearValid && (!finiteVector(c.xa0) || !finiteVector(c.xb0) || !unit(c.qa0) || (!isWallSide(c.b) && !unit(c.qb0)))) ||
-            !finiteVector(c.history.shear) || !validBool(c.history.sliding))
+            !finiteVector(c.history.shear))
             corrupt("a contact's history");
     }
 }

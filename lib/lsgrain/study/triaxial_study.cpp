@@ -5,6 +5,7 @@
 #include "lsgrain/io/staging_folder.h"
 #include "lsgrain/io/text_file.h"
 #include "lsgrain/micro/analyze_run.h"
+#include "lsgrain/triaxial/effective_config.h"
 #include "lsgrain/triaxial/triaxial_run.h"
 
 #include <algorithm>
@@ -109,6 +110,7 @@ TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& c, const std::st
                                      const std::function<std::shared_ptr<TriaxialEngine>()>& engine)
 {
     validateStudyLevels(c.levelsPct);
+    checkStudyShear(c.triaxial);
     std::error_code ec;
     checkOutputFolder(dir);
     const std::string settingsPath = dir + "/study.json";
@@ -171,11 +173,13 @@ TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& c, const std::st
             fs::create_directories(dir);  // a reused abrasion folder: nothing has made it yet
             writeTextFile(settingsPath, settings.dump(1) + "\n");
         }
+        writeTextFile(dir + "/effective_config.toml", effectiveStudyConfigToml(c));
     } catch (...) {
         if (madeDir) fs::remove_all(dir, ec);  // nothing of a study that never started
         throw;
     }
     const std::vector<std::string> shapes = abradedShapes(abrasionDir, c.levelsPct);
+    if (!c.triaxial.defaultedSections.empty()) lsgrain::warn(cb.warn, defaultedSectionsLine(c.triaxial, dir + "/effective_config.toml"));
 
     TriaxialStudyResult result;
     result.dir = dir;
@@ -184,6 +188,7 @@ TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& c, const std::st
         const double level = c.levelsPct[i];
         const std::string runDir = dir + "/" + levelName(level);
         TriaxialConfig tc = c.triaxial;
+        tc.defaultedSections.clear();  // named once for the study, above
         tc.files = shapes;
         tc.grid = levelName(level);
         std::error_code e;

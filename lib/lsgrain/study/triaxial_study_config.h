@@ -7,7 +7,10 @@
 //   levels_at_once = 2                    optional: levels run side by side, the threads shared
 //                                         (default 1: in turn, each on every thread; faster for small
 //                                         specimens, docs/study_triaxial.md); results do not change
-// Errors: lsgrain::Error "FILE: study.KEY: problem".
+// Errors: lsgrain::Error "FILE: study.KEY: problem"; also refused, since the study would not use
+// them as written: shapes.grid (the study names each level's grid), study.cfl and
+// study.redistance_every or shapes.units and shapes.resolution with study.abrasion (nothing is
+// abraded), and shear.axial_strain below the critical-state window (eps1 >= 0.4).
 #pragma once
 #include "lsgrain/abrasion/abrade_levels.h"
 #include "lsgrain/triaxial/triaxial_config.h"
@@ -30,5 +33,15 @@ struct TriaxialStudyConfig {
 void validateStudyLevels(const std::vector<double>& levelsPct);
 
 TriaxialStudyConfig readTriaxialStudyConfig(const std::string& path);
+
+/// The keys of [study], the parser's own list (triaxialConfigKeys() holds the other tables').
+const std::vector<std::string>& triaxialStudyKeys();
+
+/// Throws lsgrain::Error "FILE: shear.axial_strain: ..." unless the shear reaches the critical-state window.
+void checkStudyShear(const TriaxialConfig& c);
+
+/// The study's effective config: the triaxial tables (effective_config.h, the fresh shape set)
+/// and [study] with every value it uses, defaults included; reads back as a study config.
+std::string effectiveStudyConfigToml(const TriaxialStudyConfig& s);
 
 }  // namespace lsgrain

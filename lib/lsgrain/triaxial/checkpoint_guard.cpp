@@ -2,7 +2,6 @@
 
 #include "lsgrain/error.h"
 #include "lsgrain/io/atomic_file.h"
-#include "lsgrain/micro/micro_measures.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -17,7 +16,9 @@
 namespace lsgrain {
 namespace {
 
-constexpr std::uint64_t kRunMagic = 0x6c73677472693033ull;  // "lsgtri03" (02: no checksum, no config block)
+// "lsgtri04" (03: structs copied with their padding, no output ledger; 02: no checksum, no config block)
+constexpr std::uint64_t kRunMagic = 0x6c73677472693034ull;
+constexpr std::uint64_t kOlderMagics[] = {0x6c73677472693033ull, 0x6c73677472693032ull};
 constexpr std::uint64_t kHeaderBytes = 24;
 
 /// Forwards to `out`, hashing and counting what passes (the checksum without a copy of the payload).
@@ -94,16 +95,6 @@ std::string differences(const std::string& now, const std::string& run)
     return s.empty() ? "the config block" : s;
 }
 
-constexpr long kNoStep = std::numeric_limits<long>::max();
-
-/// A step number, kNoStep for anything else (a hand-edited row is dropped, a foreign file kept).
-long stepOf(const std::string& s)
-{
-    char* end = nullptr;
-    const long v = std::strtol(s.c_str(), &end, 10);
-    return !s.empty() && end && *end == 0 ? v : kNoStep;
-}
-
 }  // namespace
 
 std::uint64_t fnv1a64(const void* data, std::size_t n, std::uint64_t h)
@@ -175,6 +166,10 @@ std::unique_ptr<std::istream> openTriaxialCheckpoint(const std::string& path, co
     if (!*f) throw Error(path + ": no checkpoint to resume from");
     std::uint64_t head[3] = {};
     f->read(reinterpret_cast<char*>(head), sizeof head);
+    for (std::uint64_t old : kOlderMagics)
+        if (*f && head[0] == old)
+            throw Error(path + ": written by an older lsgrain (checkpoint format lsgtri0" + std::string(1, char(old & 0xff)) +
+                        ", this build reads lsgtri04): run again without --resume");
     if (!*f || head[0] != kRunMagic) throw Error(path + ": not a triaxial checkpoint of this version");
     f->seekg(0, std::ios::end);
     const std::uint64_t size = std::uint64_t(f->tellg());
@@ -202,30 +197,6 @@ std::unique_ptr<std::istream> openTriaxialCheckpoint(const std::string& path, co
                     differences(now, text) +
                     "; only output.*, shear.axial_strain and isotropic.max_steps may change on resume (docs/triaxial.md)");
     return f;
-}
-
-void trimRunAfterCheckpoint(const std::string& dir, long steps)
-{
-    for (const char* name : {"/timeseries.csv", "/micro.csv"}) {
-        std::ifstream in(dir + name);
-        std::stringstream kept;
-        std::string line;
-        if (std::getline(in, line)) kept << line << "\n";
-        else if (std::string(name) == "/micro.csv") kept << microCsvHeader();  // a run from before micro.csv existed
-        while (std::getline(in, line)) {
-            const auto a = line.find(','), b = line.find(',', a + 1);
-            if (a != std::string::npos && b != std::string::npos && stepOf(line.substr(a + 1, b - a - 1)) <= steps) kept << line << "\n";
-        }
-        AtomicFile out(dir + name);
-        writeText(out.tempPath(), kept.str());
-        out.commit();
-    }
-    if (std::filesystem::is_directory(dir + "/contacts"))
-        for (const auto& e : std::filesystem::directory_iterator(dir + "/contacts")) {
-            const std::string stem = e.path().stem().string();
-            if (stem.rfind("contacts_", 0) == 0 && stem.size() > 9 && stepOf(stem.substr(9)) > steps && stepOf(stem.substr(9)) != kNoStep)
-                std::filesystem::remove(e.path());
-        }
 }
 
 void writeText(const std::string& path, const std::string& text)

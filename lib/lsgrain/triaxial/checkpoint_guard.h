@@ -2,8 +2,9 @@
 // 64-bit FNV-1a checksum, checked before anything is used; and, first in the payload, the config
 // values a resume must keep (canonical text, with its hash), so that `--resume` with a changed
 // friction or stiffness is refused instead of continuing as if unchanged. Layout:
-//   u64 magic "lsgtri03" | u64 payload bytes | u64 FNV-1a of the payload |
-//   payload: u64 n | n bytes of config text | u64 FNV-1a of the text | run state ... (triaxial_run.cpp)
+//   u64 magic "lsgtri04" | u64 payload bytes | u64 FNV-1a of the payload |
+//   payload: u64 n | n bytes of config text | u64 FNV-1a of the text | run state, output ledger,
+//   simulation (triaxial_run_state.cpp). Older formats are refused with a line saying so.
 // Keys free to change on resume (kResumeFreeKeys): output.every, output.vtk_every,
 // output.checkpoint_every, output.contacts_every, shear.axial_strain, isotropic.max_steps.
 #pragma once
@@ -34,10 +35,6 @@ void writeTriaxialCheckpoint(const std::string& path, const TriaxialConfig& conf
 /// key outside kResumeFreeKeys (an error naming the config file, the checkpoint and the keys).
 /// Returns a stream at the run state, after the config block.
 std::unique_ptr<std::istream> openTriaxialCheckpoint(const std::string& path, const TriaxialConfig& config);
-
-/// Drops the rows of timeseries.csv and micro.csv and the contact snapshots a killed run wrote
-/// after the checkpoint's `steps` (a resume continues from there).
-void trimRunAfterCheckpoint(const std::string& dir, long steps);
 
 /// Writes `text` to `path` (truncating); throws lsgrain::Error "PATH: cannot write".
 void writeText(const std::string& path, const std::string& text);

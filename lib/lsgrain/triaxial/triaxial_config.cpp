@@ -13,6 +13,8 @@
 namespace lsgrain {
 namespace {
 
+constexpr double kMaxShapeDensity = 1e12;  // kg/m^3, the limit dem/shape.cpp checks
+
 struct Reader {
     std::string file;
     [[noreturn]] void fail(const std::string& key, const std::string& what) const { throw Error(file + ": " + key + ": " + what); }
@@ -65,7 +67,7 @@ TriaxialConfig buildConfig(const toml::table& root, const std::string& path, con
 TriaxialConfig readConfig(const std::string& path, const std::vector<std::string>& extraTables)
 {
     std::error_code ec;
-    // toml++ reads a folder as an empty table ("shapes.files ... required"): name it (issue 19).
+    // toml++ reads a folder as an empty table ("shapes.files ... required"): name it.
     if (std::filesystem::is_directory(path, ec)) throw Error(path + ": is a directory, not a TOML config");
     toml::table root;
     try {
@@ -78,78 +80,113 @@ TriaxialConfig readConfig(const std::string& path, const std::vector<std::string
     return buildConfig(root, path, extraTables);
 }
 
-TriaxialConfig buildConfig(const toml::table& root, const std::string& path, const std::vector<std::string>& extraTables)
+std::set<std::string> keysOf(const std::string& section)
 {
-    const Reader r{path};
-    TriaxialConfig c;
-    c.path = path;
-    std::set<std::string> tables{"shapes", "contact", "specimen", "isotropic", "shear", "servo", "integration", "output"};
-    tables.insert(extraTables.begin(), extraTables.end());
-    r.onlyKeys(root, "", tables);
-    const auto dir = std::filesystem::path(path).parent_path();
-    {
-        const auto& t = r.table(root, "shapes");
-        r.onlyKeys(t, "shapes.", {"files", "grid", "copies", "count", "scale", "density", "nodes", "resolution", "units"});
-        c.grid = r.text(t, "shapes.", "grid", "", {});
-        const auto* f = t.get("files");
-        if (!f || !f->is_array()) r.fail("shapes.files", "a list of mesh or .vdb files is required");
-        for (auto&& e : *f->as_array()) {
-            const auto s = e.value<std::string>();
-            if (!s) r.fail("shapes.files", "entries must be strings");
-            const std::filesystem::path p(*s), full = (p.is_absolute() ? p : dir / p).lexically_normal();
-            if (std::filesystem::is_directory(full)) {  // a folder: its meshes and .vdb files, sorted
-                std::vector<std::string> found;
-                for (const auto& e : std::filesystem::directory_iterator(full)) {
-                    std::string ext = e.path().extension().string();
-                    for (auto& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
-                    const bool mesh = ext == ".stl" || ext == ".obj" || ext == ".ply" || ext == ".off";
-                    if (e.is_regular_file() && (ext == ".vdb" || (mesh && c.grid.empty())))  // with a grid name: the .vdb files
-                        found.push_back(e.path().string());
-                }
-                std::sort(found.begin(), found.end());
-                if (found.empty()) r.fail("shapes.files", full.string() + " holds no mesh or .vdb file");
-                c.files.insert(c.files.end(), found.begin(), found.end());
-            } else {
-                c.files.push_back(full.string());
+    for (const auto& s : triaxialConfigKeys())
+        if (s.name == section) return {s.keys.begin(), s.keys.end()};
+    return {};
+}
+
+bool isVdb(const std::string& f)
+{
+    std::string ext = std::filesystem::path(f).extension().string();
+    for (auto& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+    return ext == ".vdb";
+}
+
+std::vector<std::string> shapeFiles(const Reader& r, const toml::table& t, const std::filesystem::path& dir, const std::string& grid)
+{
+    std::vector<std::string> files;
+    const auto* f = t.get("files");
+    if (!f || !f->is_array()) r.fail("shapes.files", "a list of mesh or .vdb files is required");
+    for (auto&& e : *f->as_array()) {
+        const auto s = e.value<std::string>();
+        if (!s) r.fail("shapes.files", "entries must be strings");
+        const std::filesystem::path p(*s), full = (p.is_absolute() ? p : dir / p).lexically_normal();
+        if (std::filesystem::is_directory(full)) {  // a folder: its meshes and .vdb files, sorted
+            std::vector<std::string> found;
+            for (const auto& e : std::filesystem::directory_iterator(full)) {
+                std::string ext = e.path().extension().string();
+                for (auto& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+                const bool mesh = ext == ".stl" || ext == ".obj" || ext == ".ply" || ext == ".off";
+                if (e.is_regular_file() && (ext == ".vdb" || (mesh && grid.empty())))  // with a grid name: the .vdb files
+                    found.push_back(e.path().string());
             }
+            std::sort(found.begin(), found.end());
+            if (found.empty()) r.fail("shapes.files", full.string() + " holds no mesh or .vdb file");
+            files.insert(files.end(), found.begin(), found.end());
+        } else {
+            files.push_back(full.string());
         }
-        if (c.files.empty()) r.fail("shapes.files", "the shape library is empty");
-        c.copies = int(r.integer(t, "shapes.", "copies", 1, 1, kMaxTriaxialBodies));
-        // A positive whole number, at most kMaxTriaxialBodies (issue 19: 1e7 ran silently for minutes).
-        c.count = int(r.integer(t, "shapes.", "count", 0, 1, kMaxTriaxialBodies));
-        if (c.count == 0 && double(c.copies) * double(c.files.size()) > kMaxTriaxialBodies)
-            r.fail("shapes.copies", std::to_string(c.files.size()) + " shapes x " + std::to_string(c.copies) + " copies is above the maximum of " +
-                                        std::to_string(kMaxTriaxialBodies) + " bodies");
-        c.scale = r.num(t, "shapes.", "scale", 1, 0, 1e6, true);
-        c.density = r.num(t, "shapes.", "density", 2700, 0, 1e5, true);
-        c.nodes = int(r.integer(t, "shapes.", "nodes", 2000, 10, 1000000));
-        c.resolution = int(r.integer(t, "shapes.", "resolution", 50, 8, 1000));
-        c.units = r.text(t, "shapes.", "units", "m", {"m", "cm", "mm"});
     }
-    {
-        const auto& t = r.table(root, "contact");
-        r.onlyKeys(t, "contact.", {"mode", "kn", "ks", "kn_area", "ks_area", "damping_ratio", "restitution", "friction", "wall_friction"});
-        const std::string mode = r.text(t, "contact.", "mode", "node", {"node", "traction", "deepest"});
-        c.law.mode = mode == "traction" ? LinearLawParams::Mode::traction : mode == "deepest" ? LinearLawParams::Mode::deepest : LinearLawParams::Mode::node;
-        c.law.kn = r.num(t, "contact.", "kn", 4e6, 0, 1e15, true);
-        c.law.ks = r.num(t, "contact.", "ks", c.law.kn, 0, 1e15);
-        c.law.knArea = r.num(t, "contact.", "kn_area", 0, 0, 1e20);
-        c.law.ksArea = r.num(t, "contact.", "ks_area", c.law.knArea, 0, 1e20);
-        if (c.law.mode == LinearLawParams::Mode::traction && !(c.law.knArea > 0)) r.fail("contact.kn_area", "required (N/m^3) in traction mode");
-        c.law.dampingRatio = r.num(t, "contact.", "damping_ratio", 0, 0, 0.999);
-        c.law.restitution = r.num(t, "contact.", "restitution", 0, 0, 1);
-        c.friction = r.num(t, "contact.", "friction", 0.5, 0, 10);
-        c.wallFriction = r.num(t, "contact.", "wall_friction", 0, 0, 10);
-    }
+    if (files.empty()) r.fail("shapes.files", "the shape library is empty");
+    return files;
+}
+
+void readShapes(const Reader& r, const toml::table& t, const std::filesystem::path& dir, TriaxialConfig& c)
+{
+    c.grid = r.text(t, "shapes.", "grid", "", {});
+    c.files = shapeFiles(r, t, dir, c.grid);
+    const bool anyVdb = std::any_of(c.files.begin(), c.files.end(), isVdb);
+    const bool anyMesh = !std::all_of(c.files.begin(), c.files.end(), isVdb);
+    // A value the run would not use is refused, not dropped.
+    if (t.get("grid") && !anyVdb) r.fail("shapes.grid", "names a grid of .vdb files, and shapes.files has none");
+    for (const char* k : {"units", "resolution"})
+        if (t.get(k) && !anyMesh) r.fail(std::string("shapes.") + k, "applies to meshes, and shapes.files has only .vdb files");
+    if (t.get("copies") && t.get("count")) r.fail("shapes.count", "give shapes.count (bodies in all) or shapes.copies (bodies per shape), not both");
+    c.copies = int(r.integer(t, "shapes.", "copies", 1, 1, kMaxTriaxialBodies));
+    c.count = int(r.integer(t, "shapes.", "count", 0, 1, kMaxTriaxialBodies));
+    if (c.count == 0 && double(c.copies) * double(c.files.size()) > kMaxTriaxialBodies)
+        r.fail("shapes.copies", std::to_string(c.files.size()) + " shapes x " + std::to_string(c.copies) + " copies is above the maximum of " +
+                                    std::to_string(kMaxTriaxialBodies) + " bodies");
+    c.scale = r.num(t, "shapes.", "scale", 1, 0, 1e6, true);
+    c.density = r.num(t, "shapes.", "density", 2700, 0, 1e5, true);
+    c.nodes = int(r.integer(t, "shapes.", "nodes", 2000, 10, 1000000));
+    c.resolution = int(r.integer(t, "shapes.", "resolution", 50, 8, 1000));
+    c.units = r.text(t, "shapes.", "units", "m", {"m", "cm", "mm"});
+}
+
+/// The smallest restitution a d^2 contact reaches with zeta < 1 (dem/contact_law.h), computed once.
+double lowestQuadraticRestitution()
+{
+    static const double e = restitutionQuadratic(0.999);
+    return e;
+}
+
+void readContact(const Reader& r, const toml::table& t, TriaxialConfig& c)
+{
+    using Mode = LinearLawParams::Mode;
+    const std::string mode = r.text(t, "contact.", "mode", "node", {"node", "traction", "deepest"});
+    c.law.mode = mode == "traction" ? Mode::traction : mode == "deepest" ? Mode::deepest : Mode::node;
+    const bool traction = c.law.mode == Mode::traction;
+    for (const char* k : {"kn_area", "ks_area"})
+        if (t.get(k) && !traction) r.fail(std::string("contact.") + k, "applies to mode = \"traction\" only (the mode is \"" + mode + "\")");
+    if (t.get("ks") && traction) r.fail("contact.ks", "does not apply to mode = \"traction\" (ks_area sets its tangential stiffness)");
+    if (t.get("damping_ratio") && t.get("restitution"))
+        r.fail("contact.damping_ratio", "give contact.restitution or contact.damping_ratio, not both (restitution sets the damping ratio)");
+    c.law.kn = r.num(t, "contact.", "kn", 4e6, 0, 1e15, true);
+    c.law.ks = r.num(t, "contact.", "ks", c.law.kn, 0, 1e15, true);  // 0: no tangential force at all
+    c.law.knArea = r.num(t, "contact.", "kn_area", 0, 0, 1e20, true);
+    c.law.ksArea = r.num(t, "contact.", "ks_area", c.law.knArea, 0, 1e20, true);
+    if (traction && !(c.law.knArea > 0)) r.fail("contact.kn_area", "required (N/m^3) in traction mode");
+    c.law.dampingRatio = r.num(t, "contact.", "damping_ratio", 0, 0, 0.999);
+    c.law.restitution = r.num(t, "contact.", "restitution", 0, 0, 1, true);  // 0 would need zeta = 1
+    if (c.law.restitution > 0 && c.law.mode != Mode::deepest && c.law.restitution < lowestQuadraticRestitution())
+        r.fail("contact.restitution", "must be at least " + lsgrain::num(lowestQuadraticRestitution()) + " in mode \"" + mode +
+                                          "\" (a d^2 contact with a damping ratio below 1), got " + lsgrain::num(c.law.restitution));
+    c.friction = r.num(t, "contact.", "friction", 0.5, 0, 10);
+    c.wallFriction = r.num(t, "contact.", "wall_friction", 0, 0, 10);
+}
+
+void readProtocol(const Reader& r, const toml::table& root, TriaxialConfig& c)
+{
     {
         const auto& t = r.table(root, "specimen");
-        r.onlyKeys(t, "specimen.", {"solid_fraction", "seed"});
         c.solidFraction = r.num(t, "specimen.", "solid_fraction", 0.1, 0, 0.3, true);
         c.seed = unsigned(r.integer(t, "specimen.", "seed", 1, 0, 4294967295L));
     }
     {
         const auto& t = r.table(root, "isotropic");
-        r.onlyKeys(t, "isotropic.", {"stress", "tolerance", "kinetic_ratio", "max_steps"});
         c.confining = r.num(t, "isotropic.", "stress", 1e5, 0, 1e10, true);
         c.stressTolerance = r.num(t, "isotropic.", "tolerance", 0.01, 0, 0.5, true);
         c.kineticRatio = r.num(t, "isotropic.", "kinetic_ratio", 1e-10, 0, 1, true);
@@ -157,41 +194,73 @@ TriaxialConfig buildConfig(const toml::table& root, const std::string& path, con
     }
     {
         const auto& t = r.table(root, "shear");
-        r.onlyKeys(t, "shear.", {"strain_rate", "axial_strain"});
         c.strainRate = r.num(t, "shear.", "strain_rate", 0.01, 0, 1e3, true);
-        c.axialStrain = r.num(t, "shear.", "axial_strain", 0.55, 0, 0.9);
+        c.axialStrain = r.num(t, "shear.", "axial_strain", 0.55, 0, 0.9, true);  // 0: a shear of nothing
     }
     {
         const auto& t = r.table(root, "servo");
-        r.onlyKeys(t, "servo.", {"alpha", "max_speed"});
         c.servoAlpha = r.num(t, "servo.", "alpha", 0.05, 0, 1, true);
         c.servoMaxSpeed = r.num(t, "servo.", "max_speed", 0.05, 0, 100, true);
     }
     {
         const auto& t = r.table(root, "integration");
-        r.onlyKeys(t, "integration.", {"time_step_factor", "local_damping", "density_scaling"});
         c.timeStepFactor = r.num(t, "integration.", "time_step_factor", 0.2, 0, 1.9, true);
         c.localDamping = r.num(t, "integration.", "local_damping", 0.2, 0, 0.99);
         c.densityScaling = r.num(t, "integration.", "density_scaling", 1, 0, 1e12, true);
+        // The shapes' limit (dem/shape.h), named here by the key that reaches it.
+        if (!(c.density * c.densityScaling < kMaxShapeDensity))
+            r.fail("integration.density_scaling", "shapes.density x density_scaling = " + lsgrain::num(c.density * c.densityScaling) +
+                                                      " kg/m^3 must lie below " + lsgrain::num(kMaxShapeDensity) + " kg/m^3");
     }
     {
         const auto& t = r.table(root, "output");
-        r.onlyKeys(t, "output.", {"every", "vtk_every", "checkpoint_every", "contacts_every"});
         c.outputEvery = r.integer(t, "output.", "every", 1000, 1, 1000000000L);
         c.vtkEvery = r.integer(t, "output.", "vtk_every", 0, 0, 1000000000L);
         c.checkpointEvery = r.integer(t, "output.", "checkpoint_every", 20000, 1, 1000000000L);
         c.contactsEvery = r.integer(t, "output.", "contacts_every", 0, 0, 1000000000L);
     }
+}
+
+TriaxialConfig buildConfig(const toml::table& root, const std::string& path, const std::vector<std::string>& extraTables)
+{
+    const Reader r{path};
+    TriaxialConfig c;
+    c.path = path;
+    std::set<std::string> tables(extraTables.begin(), extraTables.end());
+    for (const auto& s : triaxialConfigKeys()) tables.insert(s.name);
+    r.onlyKeys(root, "", tables);
+    for (const auto& s : triaxialConfigKeys()) {
+        if (s.name != "shapes" && !root.get(s.name)) c.defaultedSections.push_back(s.name);
+        r.onlyKeys(r.table(root, s.name.c_str()), s.name + ".", keysOf(s.name));
+    }
+    readShapes(r, r.table(root, "shapes"), std::filesystem::path(path).parent_path(), c);
+    readContact(r, r.table(root, "contact"), c);
+    readProtocol(r, root, c);
     return c;
 }
 
 }  // namespace
 
+const std::vector<TriaxialConfigSection>& triaxialConfigKeys()
+{
+    static const std::vector<TriaxialConfigSection> keys = {
+        {"shapes", {"files", "grid", "copies", "count", "scale", "density", "nodes", "resolution", "units"}},
+        {"contact", {"mode", "kn", "ks", "kn_area", "ks_area", "damping_ratio", "restitution", "friction", "wall_friction"}},
+        {"specimen", {"solid_fraction", "seed"}},
+        {"isotropic", {"stress", "tolerance", "kinetic_ratio", "max_steps"}},
+        {"shear", {"strain_rate", "axial_strain"}},
+        {"servo", {"alpha", "max_speed"}},
+        {"integration", {"time_step_factor", "local_damping", "density_scaling"}},
+        {"output", {"every", "vtk_every", "checkpoint_every", "contacts_every"}},
+    };
+    return keys;
+}
+
 TriaxialConfig readTriaxialConfig(const std::string& path, const std::vector<std::string>& extraTables)
 {
     try {
         return readConfig(path, extraTables);
-    } catch (const std::filesystem::filesystem_error& e) {  // e.g. an unreadable folder in shapes.files (issue 19)
+    } catch (const std::filesystem::filesystem_error& e) {  // e.g. an unreadable folder in shapes.files
         throw Error(path + ": " + (e.path1().empty() ? std::string() : e.path1().string() + ": ") + e.code().message());
     }
 }

@@ -1,5 +1,5 @@
-// TriaxialConfig: everything a triaxial test needs (issue 6, item 1), read from a TOML file by
-// readTriaxialConfig. Unknown keys and out-of-range values are errors naming the file and key.
+// TriaxialConfig: everything a triaxial test needs, read from a TOML file by readTriaxialConfig.
+// Unknown keys, out-of-range values and values the run would not use are errors naming the file and key.
 // Units: SI (m, s, kg, Pa, N/m); see docs/triaxial.md and docs/examples/*.toml.
 #pragma once
 #include "lsgrain/dem/contact_law.h"
@@ -53,9 +53,25 @@ struct TriaxialConfig {
     long vtkEvery = 0;               ///< steps between VTK snapshots (0 = start and end of each stage; also with every contact snapshot)
     long checkpointEvery = 20000;    ///< steps between checkpoints
     long contactsEvery = 0;          ///< steps between contact snapshots (0 = with each VTK snapshot)
+    /// Tables absent from the file, taken whole from their defaults (readTriaxialConfig fills it;
+    /// a run names them in one warning line).
+    std::vector<std::string> defaultedSections;
 };
 
-/// Throws lsgrain::Error "FILE: key: problem" for a missing file, a folder, bad TOML, an unknown key or a bad value.
+/// A table of the config and the keys it accepts.
+struct TriaxialConfigSection {
+    std::string name;
+    std::vector<std::string> keys;
+};
+
+/// Every key a triaxial config accepts, table by table: the parser's own list (any other key is
+/// refused as unknown), in the order the effective config writes them.
+const std::vector<TriaxialConfigSection>& triaxialConfigKeys();
+
+/// Throws lsgrain::Error "FILE: key: problem" for a missing file, a folder, bad TOML, an unknown key or a bad value,
+/// and for a value the run would not use: both of shapes.copies and shapes.count, of contact.restitution
+/// and contact.damping_ratio, a key of another contact mode, shapes.grid without a .vdb file,
+/// shapes.units or shapes.resolution without a mesh (docs/triaxial.md "Checks").
 /// `extraTables`: top-level tables a caller parses itself (the study's [study]), not refused as unknown.
 TriaxialConfig readTriaxialConfig(const std::string& path, const std::vector<std::string>& extraTables = {});
 

@@ -67,12 +67,13 @@ void TriaxialRun::Impl::writeRow()
     status.axialStrain = eps1, status.meanStress = p;
 }
 
-void TriaxialRun::Impl::append(const std::string& name, const std::string& text) const
+void TriaxialRun::Impl::append(const std::string& name, const std::string& text)
 {
     std::ofstream f(dir + "/" + name, std::ios::app);
     f << text;
     f.flush();
     if (!f) throw Error(dir + "/" + name + ": cannot append");
+    ledger.append(name, text);
 }
 
 /// VTK files and the contact records (contacts/contacts_STEP.bin and .csv, micro/contact_snapshot.h).
@@ -107,7 +108,7 @@ TriaxialResult TriaxialRun::Impl::result() const
 void TriaxialRun::Impl::writeSummary() const
 {
     AtomicFile out(dir + "/summary.json");
-    writeText(out.tempPath(), triaxialSummaryJson(result()));
+    writeText(out.tempPath(), triaxialSummaryJson(result(), configJson));
     out.commit();
 }
 

@@ -7,7 +7,7 @@
 
 namespace lsgrain {
 
-std::string triaxialSummaryJson(const TriaxialResult& r)
+std::string triaxialSummaryJson(const TriaxialResult& r, const std::string& configJson)
 {
     nlohmann::json j;
     j["particles"] = r.particles;
@@ -35,6 +35,7 @@ std::string triaxialSummaryJson(const TriaxialResult& r)
                                {"definition", "mean over eps1 >= " + num(kCriticalStateStrain)}};
         if (!std::isnan(r.eCCore)) j["critical_state"]["e_c_core"] = r.eCCore;
     }
+    if (!configJson.empty()) j["config"] = nlohmann::json::parse(configJson);
     return j.dump(2) + "\n";
 }
 

@@ -31,6 +31,7 @@ struct TriaxialResult {
     bool critical() const { return criticalRows > 0; }
 };
 
-std::string triaxialSummaryJson(const TriaxialResult& r);
+/// `configJson`: the run's effective config (effective_config.h), written under "config" ("" = none).
+std::string triaxialSummaryJson(const TriaxialResult& r, const std::string& configJson = "");
 
 }  // namespace lsgrain

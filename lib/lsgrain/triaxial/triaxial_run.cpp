@@ -6,7 +6,9 @@
 
 #include "lsgrain/error.h"
 #include "lsgrain/micro/micro_measures.h"
+#include "lsgrain/io/atomic_file.h"
 #include "lsgrain/triaxial/checkpoint_guard.h"
+#include "lsgrain/triaxial/effective_config.h"
 #include "lsgrain/dem/shape_library.h"
 #include "lsgrain/triaxial/triaxial_run_impl.h"
 #include "lsgrain/triaxial/triaxial_specimen.h"
@@ -68,6 +70,8 @@ void TriaxialRun::Impl::build(bool resume)
     // Every check that can fail comes before the first file (issue 19): folder, checkpoint,
     // shapes, memory, the time step's stability and initial overlaps (computeForces).
     checkRunFolder(dir);
+    if (!c.defaultedSections.empty()) lsgrain::warn(cb.warn, defaultedSectionsLine(c, dir + "/effective_config.toml"));
+    configJson = effectiveConfigJson(c);
     const std::string cpPath = dir + "/checkpoint.bin";
     if (resume && !std::filesystem::exists(cpPath)) throw Error(cpPath + ": no checkpoint to resume from");
     std::unique_ptr<std::istream> cp;
@@ -106,15 +110,20 @@ void TriaxialRun::Impl::build(bool resume)
         std::filesystem::create_directories(dir + "/contacts", ec);
         if (ec) throw Error(dir + "/contacts: cannot create: " + ec.message());
         vtk = std::make_unique<VtkSnapshots>(dir + "/vtk", shapes);
+        if (resume) ledger.restore(dir);  // refuses damaged outputs before changing any
+        AtomicFile effective(dir + "/effective_config.toml");
+        writeText(effective.tempPath(), effectiveConfigToml(c));
+        effective.commit();
         if (resume) {
             vtk->restore(std::move(times));
-            trimRunAfterCheckpoint(dir, sim->steps());
             if (setup.engine) setup.engine->resume(*sim, dir), setup.engine->control(wallControl());
             return;
         }
         if (setup.engine) setup.engine->start(*sim, dir), setup.engine->control(wallControl());
-        writeText(dir + "/timeseries.csv", kTimeseriesHeader);
-        writeText(dir + "/micro.csv", microCsvHeader());
+        for (const auto& [name, header] : {std::pair<std::string, std::string>{"timeseries.csv", kTimeseriesHeader}, {"micro.csv", microCsvHeader()}}) {
+            writeText(dir + "/" + name, header);
+            ledger.start(name, header);
+        }
         snapshot();
         writeRow();
         writeSummary();

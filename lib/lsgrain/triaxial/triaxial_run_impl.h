@@ -7,6 +7,7 @@
 #include "lsgrain/dem/love_weber.h"
 #include "lsgrain/dem/servo_wall.h"
 #include "lsgrain/dem/vtk_snapshots.h"
+#include "lsgrain/triaxial/output_ledger.h"
 #include "lsgrain/triaxial/triaxial_run.h"
 
 #include <Eigen/Core>
@@ -19,7 +20,7 @@
 
 namespace lsgrain {
 
-/// Run state beside the simulation's (plain data, saved in the checkpoint).
+/// Run state beside the simulation's (saved in the checkpoint field by field).
 struct RunState {
     int stage = 0;
     double H0 = 0, V0 = 0, e0 = 0, phiPeak = 0, critPhi = 0, critE = 0, critQP = 0, maxInertial = 0, maxInertialCurrent = 0, coreSolid = 0, critECore = 0;
@@ -43,6 +44,8 @@ struct TriaxialRun::Impl {
     Callbacks cb;  // the set-up's, then the running run()'s
     TriaxialSetup setup;
     std::string stage;  // what the set-up is doing, for an out-of-memory message
+    std::string configJson;  // the effective config (effective_config.h), for summary.json
+    OutputLedger ledger;     // what the run has written, for its checkpoints
 
     const Shape& shape(int i) const { return *shapes[std::size_t(i)]; }
     Eigen::Vector3d box() const
@@ -69,12 +72,12 @@ struct TriaxialRun::Impl {
     double inertialNumber(double p) const { return p > 0 ? c.strainRate * d50 * std::sqrt(density / p) : 0; }
 
     void writeRow();                                   // triaxial_recorder.cpp
-    void append(const std::string& name, const std::string& text) const;
+    void append(const std::string& name, const std::string& text);
     /// VTK files (bodies, contacts, walls) and the contact records (contacts/contacts_STEP.bin and .csv), at one time.
     void snapshot();
     TriaxialResult result() const;
     void writeSummary() const;
-    void checkpoint() const;                           // triaxial_run_state.cpp
+    void checkpoint();                                 // triaxial_run_state.cpp
     /// The run state from a checked checkpoint stream (checkpoint_guard.h); returns the snapshot times.
     std::vector<double> restore(std::istream& f);
     /// The loose specimen and the first forces (the time step's stability, initial overlaps), after

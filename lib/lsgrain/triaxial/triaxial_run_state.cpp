@@ -1,22 +1,55 @@
-// The run state of a triaxial run in its checkpoint: the RunState record, the VTK snapshot times
-// and the simulation, inside checkpoint_guard's checked container (triaxial_run_impl.h).
+// The run state of a triaxial run in its checkpoint: the RunState record, the VTK snapshot times,
+// the output ledger (output_ledger.h) and the simulation, inside checkpoint_guard's checked container (triaxial_run_impl.h).
 #include "lsgrain/error.h"
 #include "lsgrain/triaxial/checkpoint_guard.h"
 #include "lsgrain/triaxial/triaxial_run_impl.h"
 
+#include <cstring>
+#include <istream>
+#include <ostream>
+
 namespace lsgrain {
 
-void TriaxialRun::Impl::checkpoint() const
+namespace {
+
+// RunState field by field (its padding would carry whatever memory held).
+template <class T>
+void put(std::ostream& f, const T& v)
+{
+    char b[sizeof v];
+    std::memcpy(b, &v, sizeof v);
+    f.write(b, sizeof v);
+}
+template <class T>
+void get(std::istream& f, T& v)
+{
+    char b[sizeof v] = {};
+    f.read(b, sizeof v);
+    std::memcpy(&v, b, sizeof v);
+}
+template <class S, class F>
+void fields(S& s, F&& f)
+{
+    f(s.stage), f(s.H0), f(s.V0), f(s.e0), f(s.phiPeak), f(s.critPhi), f(s.critE), f(s.critQP), f(s.maxInertial), f(s.maxInertialCurrent);
+    f(s.coreSolid), f(s.critECore), f(s.critN), f(s.critNCore), f(s.shearStart);
+    for (auto& x : s.endCompression) f(x);
+}
+
+}  // namespace
+
+void TriaxialRun::Impl::checkpoint()
 {
     // An engine's checkpoint first: killed between the two, checkpoint.bin still names the
     // engine's previous one, which it keeps (triaxial_engine.h).
     if (setup.engine) setup.engine->save(dir);
+    ledger.update(dir);
     writeTriaxialCheckpoint(dir + "/checkpoint.bin", c, [this](std::ostream& f) {
-        f.write(reinterpret_cast<const char*>(&st), sizeof st);
+        fields(st, [&f](const auto& v) { put(f, v); });
         const auto& t = vtk->times();
         const std::uint64_t n = t.size();
         f.write(reinterpret_cast<const char*>(&n), sizeof n);
         f.write(reinterpret_cast<const char*>(t.data()), std::streamsize(n * sizeof(double)));
+        ledger.save(f);
         sim->save(f);
     });
 }
@@ -26,11 +59,13 @@ std::vector<double> TriaxialRun::Impl::restore(std::istream& f)
 {
     const std::string path = dir + "/checkpoint.bin";
     std::uint64_t n = 0;
-    f.read(reinterpret_cast<char*>(&st), sizeof st);
+    fields(st, [&f](auto& v) { get(f, v); });
     f.read(reinterpret_cast<char*>(&n), sizeof n);
     if (!f || n > (1u << 30)) throw Error(path + ": truncated");
     std::vector<double> times(n);
     f.read(reinterpret_cast<char*>(times.data()), std::streamsize(n * sizeof(double)));
+    if (!f) throw Error(path + ": truncated");
+    ledger.load(f, path);
     try {
         sim->load(f);
     } catch (const Error& e) {
