@@ -121,8 +121,9 @@ TEST_CASE("fuzz regressions: corrupt checkpoints are refused, not run", "[fuzz]"
     // A sliding flag that is neither 0 nor 1: reading it as bool was undefined behaviour.
     s = good;
     const ContactRecord& r = run->contacts()[0];
+    // (Records are written field by field; up to the flag the packed offsets are the struct's.)
     poke(s, find(s, r.fn) - offsetof(ContactRecord, fn) + offsetof(ContactRecord, sliding), std::uint8_t(2));
-    CHECK_THAT(loadAndStep(s), Catch::Contains("corrupt (contact records)"));
+    CHECK_THAT(loadAndStep(s), Catch::Contains("corrupt (a flag reads 2)"));
 
     // A contact with a body that does not exist.
     s = good;

@@ -210,8 +210,12 @@ TEST_CASE("triaxial resume: the checkpoint's checksum and config are checked bef
     }
     std::ofstream(cp, std::ios::binary | std::ios::trunc) << good.substr(0, good.size() - 100);
     CHECK(message([&] { TriaxialRun r(c, part, true); }).find(cp + ": corrupt or truncated") == 0);
-    std::string old = good;  // the previous format ("lsgtri02", no checksum)
-    old[7] = '2';
+    std::string old = good;  // an older format ("lsgtri02", no checksum; the u64 mark's low byte is its last letter)
+    old[0] = '2';
+    std::ofstream(cp, std::ios::binary | std::ios::trunc) << old;
+    CHECK(message([&] { TriaxialRun r(c, part, true); }) ==
+          cp + ": written by an older lsgrain (checkpoint format lsgtri02, this build reads lsgtri04): run again without --resume");
+    old[7] = '2';  // no mark of any version
     std::ofstream(cp, std::ios::binary | std::ios::trunc) << old;
     CHECK(message([&] { TriaxialRun r(c, part, true); }) == cp + ": not a triaxial checkpoint of this version");
 

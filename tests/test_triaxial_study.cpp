@@ -49,6 +49,15 @@ fs::path tinyConfig(const fs::path& d, const std::string& study)
     return d / "study.toml";
 }
 
+/// `config` without its shapes.resolution, which a study reusing an abrasion folder refuses (nothing is abraded).
+fs::path withoutResolution(const fs::path& config)
+{
+    std::string text = readAll(config);
+    text.erase(text.find("resolution = 20\n"), 16);
+    std::ofstream(config) << text;
+    return config;
+}
+
 std::size_t entries(const fs::path& dir)
 {
     return fs::exists(dir) ? std::size_t(std::distance(fs::directory_iterator(dir), fs::directory_iterator())) : 0;
@@ -103,7 +112,7 @@ TEST_CASE("study: a reused abrasion folder gives the same level as the study tha
     const auto first = readTriaxialStudyConfig(tinyConfig(d, "[study]\nlevels = [0, 20]\n").string());
     const auto whole = runTriaxialStudy(first, (d / "whole").string(), false);
     // A new folder (not made yet), one level, the first study's abrasion: nothing is abraded again.
-    const auto cfg = readTriaxialStudyConfig(tinyConfig(d, "[study]\nlevels = [20]\nabrasion = \"whole/abrasion\"\n").string());
+    const auto cfg = readTriaxialStudyConfig(withoutResolution(tinyConfig(d, "[study]\nlevels = [20]\nabrasion = \"whole/abrasion\"\n")).string());
     const auto r = runTriaxialStudy(cfg, (d / "reused" / "deeper").string(), false);
     CHECK(!fs::exists(d / "reused" / "deeper" / "abrasion"));
     const nlohmann::json a = nlohmann::json::parse(readAll(d / "whole" / "levels.json"));
@@ -215,7 +224,12 @@ TEST_CASE("study: bad configs are one clear error and write nothing", "[study][t
     ao.abrasion.levelsPct = {10};
     ao.particle.resolution = 20;
     abradeFiles({(d / "shapes" / "b0.stl").string()}, (d / "ab10").string(), ao);
-    refused("[study]\nlevels = [0, 20]\nabrasion = \"ab10\"\n", "b0.vdb: has no grid A20.0");
+    {  // shapes.resolution applies only when the study abrades: refused with a reused folder, then removed
+        const fs::path cr = tinyConfig(d, "[study]\nlevels = [0, 20]\nabrasion = \"ab10\"\n");
+        REQUIRE_THROWS_WITH(readTriaxialStudyConfig(cr.string()), Contains("shapes.resolution: applies when the study abrades"));
+        REQUIRE_THROWS_WITH(runTriaxialStudy(readTriaxialStudyConfig(withoutResolution(cr).string()), (d / "out").string(), false), Contains("b0.vdb: has no grid A20.0"));
+        CHECK(entries(d / "out") == 0);
+    }
     refused("[study]\nlevels = [0]\n", "give at least one level above 0 %");
     // A shape file that vanished after the config was read.
     const auto cfg = readTriaxialStudyConfig(tinyConfig(d, "[study]\nlevels = [0, 20]\n").string());
