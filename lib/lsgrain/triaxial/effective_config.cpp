@@ -10,7 +10,7 @@
 namespace lsgrain {
 namespace {
 
-bool isVdbFile(const std::string& f)
+bool isVdbPath(const std::string& f)
 {
     std::string ext = std::filesystem::path(f).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
@@ -18,9 +18,9 @@ bool isVdbFile(const std::string& f)
 }
 
 /// A double as JSON/TOML: the shortest text that reads back to it, always with a '.' or exponent.
-nlohmann::json real(double v) { return nlohmann::json(v); }
+nlohmann::json jsonReal(double v) { return nlohmann::json(v); }
 
-const char* modeName(LinearLawParams::Mode m)
+const char* contactModeName(LinearLawParams::Mode m)
 {
     return m == LinearLawParams::Mode::traction ? "traction" : m == LinearLawParams::Mode::deepest ? "deepest" : "node";
 }
@@ -35,10 +35,10 @@ double dampingFromRestitution(const LinearLawParams& p)
 
 std::vector<EffectiveConfigValue> effectiveTriaxialConfig(const TriaxialConfig& c)
 {
-    const bool anyVdb = std::any_of(c.files.begin(), c.files.end(), isVdbFile);
-    const bool anyMesh = !std::all_of(c.files.begin(), c.files.end(), isVdbFile);
+    const bool anyVdb = std::any_of(c.files.begin(), c.files.end(), isVdbPath);
+    const bool anyMesh = !std::all_of(c.files.begin(), c.files.end(), isVdbPath);
     const bool traction = c.law.mode == LinearLawParams::Mode::traction;
-    const std::string mode = modeName(c.law.mode);
+    const std::string mode = contactModeName(c.law.mode);
     const long bodies = c.count > 0 ? long(c.count) : long(c.copies) * long(c.files.size());
     std::vector<EffectiveConfigValue> v;
     auto use = [&v](const char* s, const char* k, const nlohmann::json& value, std::string note = "") {
@@ -49,29 +49,29 @@ std::vector<EffectiveConfigValue> effectiveTriaxialConfig(const TriaxialConfig& 
     anyVdb ? use("shapes", "grid", c.grid, c.grid.empty() ? "the first level set of each .vdb file" : "") : skip("shapes", "grid", "no .vdb file");
     c.count > 0 ? skip("shapes", "copies", "count is set") : use("shapes", "copies", c.copies, std::to_string(bodies) + " bodies");
     c.count > 0 ? use("shapes", "count", c.count) : skip("shapes", "count", "not set: shapes x copies = " + std::to_string(bodies) + " bodies");
-    use("shapes", "scale", real(c.scale)), use("shapes", "density", real(c.density)), use("shapes", "nodes", c.nodes);
+    use("shapes", "scale", jsonReal(c.scale)), use("shapes", "density", jsonReal(c.density)), use("shapes", "nodes", c.nodes);
     anyMesh ? use("shapes", "resolution", c.resolution) : skip("shapes", "resolution", "no mesh in shapes.files");
     anyMesh ? use("shapes", "units", c.units) : skip("shapes", "units", "no mesh in shapes.files");
     use("contact", "mode", mode);
-    use("contact", "kn", real(c.law.kn), traction ? "in traction mode only the kinetic-energy criterion's scale" : "");
-    traction ? skip("contact", "ks", "mode \"traction\" uses ks_area") : use("contact", "ks", real(c.law.ks));
-    traction ? use("contact", "kn_area", real(c.law.knArea)) : skip("contact", "kn_area", "mode \"" + mode + "\" uses kn");
-    traction ? use("contact", "ks_area", real(c.law.ksArea)) : skip("contact", "ks_area", "mode \"" + mode + "\" uses ks");
+    use("contact", "kn", jsonReal(c.law.kn), traction ? "in traction mode only the kinetic-energy criterion's scale" : "");
+    traction ? skip("contact", "ks", "mode \"traction\" uses ks_area") : use("contact", "ks", jsonReal(c.law.ks));
+    traction ? use("contact", "kn_area", jsonReal(c.law.knArea)) : skip("contact", "kn_area", "mode \"" + mode + "\" uses kn");
+    traction ? use("contact", "ks_area", jsonReal(c.law.ksArea)) : skip("contact", "ks_area", "mode \"" + mode + "\" uses ks");
     if (c.law.restitution > 0) {
         skip("contact", "damping_ratio", "set by restitution: " + num(dampingFromRestitution(c.law)));
-        use("contact", "restitution", real(c.law.restitution));
+        use("contact", "restitution", jsonReal(c.law.restitution));
     } else {
-        use("contact", "damping_ratio", real(c.law.dampingRatio));
+        use("contact", "damping_ratio", jsonReal(c.law.dampingRatio));
         skip("contact", "restitution", "not set: damping_ratio sets the dashpot");
     }
-    use("contact", "friction", real(c.friction)), use("contact", "wall_friction", real(c.wallFriction));
-    use("specimen", "solid_fraction", real(c.solidFraction)), use("specimen", "seed", c.seed);
-    use("isotropic", "stress", real(c.confining)), use("isotropic", "tolerance", real(c.stressTolerance));
-    use("isotropic", "kinetic_ratio", real(c.kineticRatio)), use("isotropic", "max_steps", c.maxCompressionSteps);
-    use("shear", "strain_rate", real(c.strainRate)), use("shear", "axial_strain", real(c.axialStrain));
-    use("servo", "alpha", real(c.servoAlpha)), use("servo", "max_speed", real(c.servoMaxSpeed));
-    use("integration", "time_step_factor", real(c.timeStepFactor)), use("integration", "local_damping", real(c.localDamping));
-    use("integration", "density_scaling", real(c.densityScaling));
+    use("contact", "friction", jsonReal(c.friction)), use("contact", "wall_friction", jsonReal(c.wallFriction));
+    use("specimen", "solid_fraction", jsonReal(c.solidFraction)), use("specimen", "seed", c.seed);
+    use("isotropic", "stress", jsonReal(c.confining)), use("isotropic", "tolerance", jsonReal(c.stressTolerance));
+    use("isotropic", "kinetic_ratio", jsonReal(c.kineticRatio)), use("isotropic", "max_steps", c.maxCompressionSteps);
+    use("shear", "strain_rate", jsonReal(c.strainRate)), use("shear", "axial_strain", jsonReal(c.axialStrain));
+    use("servo", "alpha", jsonReal(c.servoAlpha)), use("servo", "max_speed", jsonReal(c.servoMaxSpeed));
+    use("integration", "time_step_factor", jsonReal(c.timeStepFactor)), use("integration", "local_damping", jsonReal(c.localDamping));
+    use("integration", "density_scaling", jsonReal(c.densityScaling));
     use("output", "every", c.outputEvery), use("output", "vtk_every", c.vtkEvery, c.vtkEvery == 0 ? "start and end of each stage" : "");
     use("output", "checkpoint_every", c.checkpointEvery);
     use("output", "contacts_every", c.contactsEvery, c.contactsEvery == 0 ? "with each VTK snapshot" : "");

@@ -15,15 +15,15 @@ namespace lsgrain {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr std::uint64_t kFnvBasis = 0xcbf29ce484222325ull;
+constexpr std::uint64_t kLedgerFnvBasis = 0xcbf29ce484222325ull;
 
 /// FNV-1a of the first `bytes` bytes of `path`; false when the file is shorter or unreadable.
-bool hashPrefix(const std::string& path, std::uint64_t bytes, std::uint64_t& hash)
+bool hashFilePrefix(const std::string& path, std::uint64_t bytes, std::uint64_t& hash)
 {
     std::ifstream f(path, std::ios::binary);
     if (!f) return false;
     std::vector<char> buf(1 << 20);
-    hash = kFnvBasis;
+    hash = kLedgerFnvBasis;
     for (std::uint64_t left = bytes; left > 0;) {
         const std::size_t n = std::size_t(std::min<std::uint64_t>(left, buf.size()));
         if (!f.read(buf.data(), std::streamsize(n))) return false;
@@ -32,21 +32,21 @@ bool hashPrefix(const std::string& path, std::uint64_t bytes, std::uint64_t& has
     return true;
 }
 
-std::string readText(const std::string& path)
+std::string readWholeFile(const std::string& path)
 {
     std::ifstream f(path, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(f), {});
 }
 
-void putU64(std::ostream& o, std::uint64_t v)
+void ledgerPutU64(std::ostream& o, std::uint64_t v)
 {
     char b[8];
     std::memcpy(b, &v, 8);
     o.write(b, 8);
 }
-void putText(std::ostream& o, const std::string& s) { putU64(o, s.size()), o.write(s.data(), std::streamsize(s.size())); }
+void ledgerPutText(std::ostream& o, const std::string& s) { ledgerPutU64(o, s.size()), o.write(s.data(), std::streamsize(s.size())); }
 
-struct Reader {
+struct LedgerReader {
     std::istream& in;
     std::string path;
     std::uint64_t u64()
@@ -104,7 +104,7 @@ void OutputLedger::update(const std::string& dir)
         for (const auto& e : fs::directory_iterator(dir + "/" + folder)) {
             const std::string name = std::string(folder) + "/" + e.path().filename().string();
             if (isSnapshotOutput(name)) names.push_back(name);
-            else if (e.path().extension() == ".pvd") rewritten_.emplace_back(name, readText(e.path().string()));
+            else if (e.path().extension() == ".pvd") rewritten_.emplace_back(name, readWholeFile(e.path().string()));
         }
     }
     std::sort(rewritten_.begin(), rewritten_.end());
@@ -112,7 +112,7 @@ void OutputLedger::update(const std::string& dir)
         const auto at = std::lower_bound(written_.begin(), written_.end(), name, [](const Entry& e, const std::string& n) { return e.name < n; });
         if (at != written_.end() && at->name == name) continue;  // snapshot files are written once
         Entry e{name, std::uint64_t(fs::file_size(dir + "/" + name)), 0};
-        if (!hashPrefix(dir + "/" + name, e.bytes, e.hash)) throw Error(dir + "/" + name + ": cannot read");
+        if (!hashFilePrefix(dir + "/" + name, e.bytes, e.hash)) throw Error(dir + "/" + name + ": cannot read");
         written_.insert(at, e);
     }
 }
@@ -120,16 +120,16 @@ void OutputLedger::update(const std::string& dir)
 void OutputLedger::save(std::ostream& o) const
 {
     for (const auto* list : {&appended_, &written_}) {
-        putU64(o, list->size());
-        for (const Entry& e : *list) putText(o, e.name), putU64(o, e.bytes), putU64(o, e.hash);
+        ledgerPutU64(o, list->size());
+        for (const Entry& e : *list) ledgerPutText(o, e.name), ledgerPutU64(o, e.bytes), ledgerPutU64(o, e.hash);
     }
-    putU64(o, rewritten_.size());
-    for (const auto& [name, text] : rewritten_) putText(o, name), putText(o, text);
+    ledgerPutU64(o, rewritten_.size());
+    for (const auto& [name, text] : rewritten_) ledgerPutText(o, name), ledgerPutText(o, text);
 }
 
 void OutputLedger::load(std::istream& in, const std::string& path)
 {
-    Reader r{in, path};
+    LedgerReader r{in, path};
     for (auto* list : {&appended_, &written_}) {
         const std::uint64_t n = r.u64();
         if (n > (1ull << 24)) r.fail();
@@ -164,7 +164,7 @@ void OutputLedger::restore(const std::string& dir) const
             if (size < e.bytes || (!appended && size != e.bytes))
                 throw Error(p + ": " + std::to_string(size) + " bytes, the checkpoint recorded " + std::to_string(e.bytes) + again);
             std::uint64_t h = 0;
-            if (!hashPrefix(p, e.bytes, h) || h != e.hash)
+            if (!hashFilePrefix(p, e.bytes, h) || h != e.hash)
                 throw Error(p + ": " + (appended ? "its first " + std::to_string(e.bytes) + " bytes differ" : std::string("differs")) +
                             " from the checkpoint's record (checksum)" + again);
         }

@@ -14,21 +14,21 @@ namespace {
 
 // RunState field by field (its padding would carry whatever memory held).
 template <class T>
-void put(std::ostream& f, const T& v)
+void putField(std::ostream& f, const T& v)
 {
     char b[sizeof v];
     std::memcpy(b, &v, sizeof v);
     f.write(b, sizeof v);
 }
 template <class T>
-void get(std::istream& f, T& v)
+void getField(std::istream& f, T& v)
 {
     char b[sizeof v] = {};
     f.read(b, sizeof v);
     std::memcpy(&v, b, sizeof v);
 }
 template <class S, class F>
-void fields(S& s, F&& f)
+void runStateFields(S& s, F&& f)
 {
     f(s.stage), f(s.H0), f(s.V0), f(s.e0), f(s.phiPeak), f(s.critPhi), f(s.critE), f(s.critQP), f(s.maxInertial), f(s.maxInertialCurrent);
     f(s.coreSolid), f(s.critECore), f(s.critN), f(s.critNCore), f(s.shearStart);
@@ -44,7 +44,7 @@ void TriaxialRun::Impl::checkpoint()
     if (setup.engine) setup.engine->save(dir);
     ledger.update(dir);
     writeTriaxialCheckpoint(dir + "/checkpoint.bin", c, [this](std::ostream& f) {
-        fields(st, [&f](const auto& v) { put(f, v); });
+        runStateFields(st, [&f](const auto& v) { putField(f, v); });
         const auto& t = vtk->times();
         const std::uint64_t n = t.size();
         f.write(reinterpret_cast<const char*>(&n), sizeof n);
@@ -59,7 +59,7 @@ std::vector<double> TriaxialRun::Impl::restore(std::istream& f)
 {
     const std::string path = dir + "/checkpoint.bin";
     std::uint64_t n = 0;
-    fields(st, [&f](auto& v) { get(f, v); });
+    runStateFields(st, [&f](auto& v) { getField(f, v); });
     f.read(reinterpret_cast<char*>(&n), sizeof n);
     if (!f || n > (1u << 30)) throw Error(path + ": truncated");
     std::vector<double> times(n);
