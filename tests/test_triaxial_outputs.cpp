@@ -83,14 +83,24 @@ TEST_CASE("triaxial resume: damaged outputs are refused, a killed run's extra ou
         TriaxialRun whole(c, (d / "whole").string(), false);
         whole.run();
     }
-    long stoppedAt = 0;
+    // A kill in the shear 750 steps after a checkpoint: a stop there (which checkpoints) with the
+    // checkpoint of 750 steps before put back, so rows, snapshots and a .pvd come after it.
+    long stoppedAt = 0, savedAt = 0;
+    const fs::path cp = d / "part" / "checkpoint.bin", saved = d / "saved.bin";
     {
         TriaxialRun part(c, (d / "part").string(), false);
-        Callbacks cb;  // stopped in the shear, 350 steps after a checkpoint: rows and snapshots after it
-        cb.stop = [&] { return part.status().stage == 1 && (stoppedAt = part.simulation().steps()) % 1000 == 750; };
+        Callbacks cb;
+        cb.stop = [&] {
+            const long n = part.simulation().steps();
+            if (part.status().stage == 1 && savedAt == 0 && n % 1000 == 0)  // the checkpoint of step n is written
+                fs::copy_file(cp, saved, fs::copy_options::overwrite_existing), savedAt = n;
+            return savedAt > 0 && (stoppedAt = n) % 1000 == 750;
+        };
         REQUIRE_THROWS_AS(part.run(cb), Interrupted);
     }
-    REQUIRE(stoppedAt > 0);
+    REQUIRE(savedAt > 0);
+    REQUIRE(stoppedAt == savedAt + 750);
+    fs::copy_file(saved, cp, fs::copy_options::overwrite_existing);
     // Each damage is refused in one line naming the file, and changes nothing.
     struct Damage {
         std::string file, expect;
