@@ -84,7 +84,7 @@ int runProtocol(int argc, char** argv, int rank)
         return 0;
     }
     lsgrain::LiggghtsEngineOptions o;
-    o.law = c.law, o.density = c.density * c.densityScaling, o.localDamping = c.localDamping, o.nodes = c.nodes;
+    o.law = c.law, o.density = c.density * c.densityScaling, o.damping.local = c.localDamping, o.nodes = c.nodes;
     lsgrain::LiggghtsEngineSeries series(MPI_COMM_WORLD, o);  // however rank 0 leaves, its destructor ends the followers
     auto engine = [&series] { return series.next(); };
     try {

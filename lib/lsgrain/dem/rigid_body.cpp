@@ -24,6 +24,20 @@ void kick(Body& b, double mass, const Eigen::Vector3d& I, const Eigen::Vector3d&
     b.w = b.q * Lb.cwiseQuotient(I);
 }
 
+void dampedKick(Body& b, double mass, const Eigen::Vector3d& I, Eigen::Vector3d F, Eigen::Vector3d T, const Damping& d, double halfDt)
+{
+    if (d.global > 0) {
+        F -= d.global * mass * b.v;
+        T -= d.global * angularMomentum(b, I);
+    }
+    if (d.local > 0)
+        for (int k = 0; k < 3; ++k) {
+            F[k] -= d.local * std::abs(F[k]) * (b.v[k] > 0 ? 1.0 : b.v[k] < 0 ? -1.0 : 0.0);
+            T[k] -= d.local * std::abs(T[k]) * (b.w[k] > 0 ? 1.0 : b.w[k] < 0 ? -1.0 : 0.0);
+        }
+    kick(b, mass, I, F, T, halfDt);
+}
+
 void drift(Body& b, const Eigen::Vector3d& I, double dt)
 {
     b.x += b.v * dt;

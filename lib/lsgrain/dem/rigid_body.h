@@ -26,6 +26,17 @@ double kineticEnergy(const Body& b, double mass, const Eigen::Vector3d& I);
 
 /// Half kick: v += F/m dt/2, L += T dt/2 (F, T world; the angular velocity follows from L).
 void kick(Body& b, double mass, const Eigen::Vector3d& I, const Eigen::Vector3d& force, const Eigen::Vector3d& torque, double halfDt);
+
+/// Damping of a body's motion, applied to the loads of each half kick.
+struct Damping {
+    double local = 0;   ///< Cundall's alpha in [0, 1): F_k -= alpha |F_k| sign(v_k), T_k -= alpha |T_k| sign(w_k)
+    double global = 0;  ///< 1/s: F -= c m v, T -= c L
+};
+
+/// The half kick of every host (Simulation::step, fix lsgrain/nve): F and T (world, every load
+/// but damping) are damped, global first, then local, and given to kick().
+void dampedKick(Body& b, double mass, const Eigen::Vector3d& I, Eigen::Vector3d force, Eigen::Vector3d torque, const Damping& damping,
+                double halfDt);
 /// Drift: x += v dt and the free rotation over dt (splitting 1/2, 2/2, 3, 2/2, 1/2 about the body axes).
 void drift(Body& b, const Eigen::Vector3d& I, double dt);
 

@@ -201,22 +201,13 @@ void Simulation::step()
     if (!started_) validateStart();
     if (!forcesValid_) forces(0);
     const double h = 0.5 * dt_;
+    const Damping damping{o_.localDamping, o_.globalDamping};
     auto kickAll = [&] {
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, bodies_.size(), 64), [&](const auto& r) {
             for (std::size_t i = r.begin(); i < r.end(); ++i) {
                 Body& b = bodies_[i];
                 const Shape& s = shape(b.shape);
-                Eigen::Vector3d F = F_[i] + s.mass() * o_.gravity, T = T_[i];
-                if (o_.globalDamping > 0) {
-                    F -= o_.globalDamping * s.mass() * b.v;
-                    T -= o_.globalDamping * angularMomentum(b, s.principalInertia());
-                }
-                if (o_.localDamping > 0)  // Cundall: against each velocity component, |F_i| alpha
-                    for (int k = 0; k < 3; ++k) {
-                        F[k] -= o_.localDamping * std::abs(F[k]) * (b.v[k] > 0 ? 1.0 : b.v[k] < 0 ? -1.0 : 0.0);
-                        T[k] -= o_.localDamping * std::abs(T[k]) * (b.w[k] > 0 ? 1.0 : b.w[k] < 0 ? -1.0 : 0.0);
-                    }
-                kick(b, s.mass(), s.principalInertia(), F, T, h);
+                dampedKick(b, s.mass(), s.principalInertia(), F_[i] + s.mass() * o_.gravity, T_[i], damping, h);
             }
         });
     };

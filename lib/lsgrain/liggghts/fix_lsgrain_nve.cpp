@@ -32,10 +32,10 @@ FixLsgrainNve::FixLsgrainNve(LAMMPS* l, int narg, char** arg) : Fix(l, narg, arg
         const bool number = *arg[k + 1] && !*end && std::isfinite(v);
         if (key == "local_damping") {
             if (!number || !(v >= 0 && v < 1)) error->all(FLERR, "fix lsgrain/nve: local_damping must lie in [0, 1)");
-            localDamping_ = v;
+            damping.local = v;
         } else if (key == "global_damping") {
             if (!number || !(v >= 0)) error->all(FLERR, "fix lsgrain/nve: global_damping must be >= 0 (1/s)");
-            globalDamping_ = v;
+            damping.global = v;
         } else {
             error->all(FLERR, ("fix lsgrain/nve: unknown keyword '" + key + "'").c_str());
         }
@@ -139,17 +139,8 @@ void FixLsgrainNve::integrate(bool first)
         const Shape& s = pair_->shapeOfType(atom->type[i]);
         const Eigen::Vector3d& I = s.principalInertia();
         // Simulation::step's kick, with F and T from every force fix (pair, walls, gravity)
-        Eigen::Vector3d F(atom->f[i][0], atom->f[i][1], atom->f[i][2]), T(atom->torque[i][0], atom->torque[i][1], atom->torque[i][2]);
-        if (globalDamping_ > 0) {
-            F -= globalDamping_ * s.mass() * b.v;
-            T -= globalDamping_ * angularMomentum(b, I);
-        }
-        if (localDamping_ > 0)
-            for (int k = 0; k < 3; ++k) {
-                F[k] -= localDamping_ * std::abs(F[k]) * (b.v[k] > 0 ? 1.0 : b.v[k] < 0 ? -1.0 : 0.0);
-                T[k] -= localDamping_ * std::abs(T[k]) * (b.w[k] > 0 ? 1.0 : b.w[k] < 0 ? -1.0 : 0.0);
-            }
-        kick(b, s.mass(), I, F, T, h);
+        dampedKick(b, s.mass(), I, Eigen::Vector3d(atom->f[i][0], atom->f[i][1], atom->f[i][2]),
+                   Eigen::Vector3d(atom->torque[i][0], atom->torque[i][1], atom->torque[i][2]), damping, h);
         if (first) drift(b, I, dt);
         double* q = av->bonus[atom->ellipsoid[i]].quat;
         q[0] = b.q.w(), q[1] = b.q.x(), q[2] = b.q.y(), q[3] = b.q.z();

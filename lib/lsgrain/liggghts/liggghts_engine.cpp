@@ -133,10 +133,10 @@ void LiggghtsEngine::open(const std::string& dir)
     registerLiggghtsStyles(lmp_);
 }
 
-std::vector<std::string> LiggghtsEngine::styleCommands(const std::string& dir, double margin) const
+std::string LiggghtsEngine::pairStyleCommand(const std::string& dir, double margin) const
 {
-    // pair_style lsgrain with the run's law (friction 0 until control() says otherwise), and the
-    // integrator: built by the leader, sent to every rank.
+    // pair_style lsgrain with the run's law (friction 0 until control() says otherwise): built by
+    // the leader, sent to every rank. The text is the pair's restart record too (pair_lsgrain.h).
     const LinearLawParams& p = o_.law;
     const char* modes[] = {"node", "traction", "deepest"};
     std::string ps = "pair_style lsgrain library " + dir + "/liggghts/shapes.txt density " + format("%.17g", o_.density) + " nodes " +
@@ -145,7 +145,13 @@ std::vector<std::string> LiggghtsEngine::styleCommands(const std::string& dir, d
                      (p.noAttraction ? "yes" : "no") + " friction 0 both_directions " + (o_.bothDirections ? "yes" : "no") + " margin " +
                      format("%.17g", margin);
     ps += p.restitution > 0 ? " restitution " + format("%.17g", p.restitution) : " damping_ratio " + format("%.17g", p.dampingRatio);
-    return {ps, "fix lsgrain_nve all lsgrain/nve local_damping " + format("%.17g", o_.localDamping)};
+    return ps;
+}
+
+void LiggghtsEngine::defineIntegrator(const Damping& damping)
+{
+    command("fix lsgrain_nve all lsgrain/nve");
+    dynamic_cast<FixLsgrainNve*>(lmp_->modify->fix[lmp_->modify->find_fix("lsgrain_nve")])->damping = damping;
 }
 
 void LiggghtsEngine::defineStyles(const std::string& pairStyle, double dt)
@@ -172,7 +178,8 @@ void LiggghtsEngine::start(const Simulation& sim, const std::string& dir)
     }
     Message m;
     m.op = kStart;
-    m.numbers = {sim.dt(), sim.nodeMargin(), double(sim.bodies().size()), double(sim.shapes().size()), double(sim.steps()), sim.time()};
+    m.numbers = {sim.dt(), sim.nodeMargin(), double(sim.bodies().size()), double(sim.shapes().size()), double(sim.steps()), sim.time(),
+                 o_.damping.local, o_.damping.global};
     time_ = sim.time(), dt_ = sim.dt();
     for (const Body& b : sim.bodies()) {
         m.numbers.push_back(b.shape);
@@ -184,8 +191,7 @@ void LiggghtsEngine::start(const Simulation& sim, const std::string& dir)
     for (const Wall& w : sim.walls())
         for (const Eigen::Vector3d* v : {&w.point, &w.normal})
             for (int k = 0; k < 3; ++k) m.numbers.push_back((*v)[k]);
-    m.strings = {abs};
-    for (const std::string& c : styleCommands(abs, sim.nodeMargin())) m.strings.push_back(c);
+    m.strings = {abs, pairStyleCommand(abs, sim.nodeMargin())};
     broadcast(m);
     execute(m);
 }
@@ -196,7 +202,8 @@ void LiggghtsEngine::doStart(const Message& m)
     const double dt = m.numbers[0];  // m.numbers[1], the margin, is in the pair_style command
     const int n = int(m.numbers[2]), types = int(m.numbers[3]);
     steps0_ = long(m.numbers[4]);
-    const double* bodies = &m.numbers[6];
+    const Damping damping{m.numbers[6], m.numbers[7]};
+    const double* bodies = &m.numbers[8];
     const double* walls = bodies + kBodyWidth * n;
     Eigen::Vector3d lo(walls[0], walls[2 * kWallWidth + 1], walls[4 * kWallWidth + 2]), hi(walls[kWallWidth], walls[3 * kWallWidth + 1], walls[5 * kWallWidth + 2]);
     const Eigen::Vector3d pad = 0.05 * (hi - lo);
@@ -238,7 +245,7 @@ void LiggghtsEngine::doStart(const Message& m)
     }
     command("neighbor " + format("%.17g", 0.1 * rmin) + " bin");  // Simulation's broad-phase skin
     command("neigh_modify delay 0 every 1 check yes");
-    command(m.strings[2]);
+    defineIntegrator(damping);
     command(wallsCommand(walls));
     walls_ = dynamic_cast<FixLsgrainWalls*>(lmp_->modify->fix[lmp_->modify->find_fix("lsgrain_walls")]);
     walls_->setBoxAreas(true);
@@ -252,13 +259,12 @@ void LiggghtsEngine::resume(const Simulation& sim, const std::string& dir)
     if (!std::filesystem::is_regular_file(path)) throw Error(path + ": no LIGGGHTS restart file for the checkpoint's step " + std::to_string(sim.steps()));
     Message m;
     m.op = kResume;
-    m.numbers = {sim.dt(), sim.nodeMargin(), double(sim.steps()), sim.time()};
+    m.numbers = {sim.dt(), sim.nodeMargin(), double(sim.steps()), sim.time(), o_.damping.local, o_.damping.global};
     time_ = sim.time(), dt_ = sim.dt();
     for (const Wall& w : sim.walls())
         for (const Eigen::Vector3d* v : {&w.point, &w.normal})
             for (int k = 0; k < 3; ++k) m.numbers.push_back((*v)[k]);
-    m.strings = {abs, path};
-    for (const std::string& c : styleCommands(abs, sim.nodeMargin())) m.strings.push_back(c);
+    m.strings = {abs, path, pairStyleCommand(abs, sim.nodeMargin())};
     broadcast(m);
     execute(m);
 }
@@ -275,9 +281,9 @@ void LiggghtsEngine::doResume(const Message& m)
     for (const auto& s : pair_->shapes()) rmin = std::min(rmin, s->boundingRadius());
     command("neighbor " + format("%.17g", 0.1 * rmin) + " bin");
     command("neigh_modify delay 0 every 1 check yes");
-    command(m.strings[3]);
+    defineIntegrator({m.numbers[4], m.numbers[5]});
     // The same walls: read_restart gives their positions, velocities and per-atom histories back.
-    command(wallsCommand(&m.numbers[4]));
+    command(wallsCommand(&m.numbers[6]));
     walls_ = dynamic_cast<FixLsgrainWalls*>(lmp_->modify->fix[lmp_->modify->find_fix("lsgrain_walls")]);
     walls_->setBoxAreas(true);
     command("thermo_modify lost error");

@@ -10,6 +10,7 @@
 // Units: SI.
 #pragma once
 #include "lsgrain/dem/contact_law.h"
+#include "lsgrain/dem/rigid_body.h"
 #include "lsgrain/triaxial/triaxial_engine.h"
 
 #include <mpi.h>
@@ -32,7 +33,7 @@ struct LiggghtsEngineOptions {
     LinearLawParams law;
     double density = 0;        ///< kg/m^3, with the density scaling
     int nodes = 0;             ///< surface nodes per shape
-    double localDamping = 0;   ///< Cundall's alpha
+    Damping damping;           ///< fix lsgrain/nve's, set on it as numbers (no text in between)
     bool bothDirections = true;
 };
 
@@ -63,8 +64,9 @@ private:
     void open(const std::string& dir);
     void command(const std::string& line);
     void keepForces(bool on);
-    std::vector<std::string> styleCommands(const std::string& dir, double margin) const;
+    std::string pairStyleCommand(const std::string& dir, double margin) const;
     void defineStyles(const std::string& pairStyle, double dt);
+    void defineIntegrator(const Damping& damping);
     void doStart(const Message& m);
     void doResume(const Message& m);
     void doControl(const Message& m);
