@@ -61,44 +61,19 @@ double shellVolume(const Mesh& m, const std::vector<int>& shell)
     return signedVolume(s);
 }
 
-}  // namespace
 
-double windingNumber(const Mesh& mesh, const std::vector<std::array<int, 3>>& tris,
-                     const Eigen::Vector3d& p)
+void checkSoup(const Mesh& soup, const std::string& name)
 {
-    // Van Oosterom & Strackee (1983) solid angle of each triangle seen from p.
-    double omega = 0.0;
-    for (const auto& t : tris) {
-        const Eigen::Vector3d a = mesh.vertices[t[0]] - p, b = mesh.vertices[t[1]] - p,
-                              c = mesh.vertices[t[2]] - p;
-        const double la = a.norm(), lb = b.norm(), lc = c.norm();
-        const double num = a.dot(b.cross(c));
-        const double den = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
-        omega += 2.0 * std::atan2(num, den);
-    }
-    return omega / (4.0 * M_PI);
-}
-
-void validate(const CleanOptions& options)
-{
-    const double f = options.strayShellFraction;
-    if (!(f >= 0.0 && f < 1.0))
-        throw Error("stray-shell fraction " + num(f) + " is out of range (0 to below 1 of the main body's volume)");
-}
-
-Mesh cleanMesh(const Mesh& soup, const std::string& name, const CleanOptions& options,
-               MeshReport& report, const WarningSink& warnings)
-{
-    validate(options);
-    report = MeshReport{};
-    report.inputVertices = soup.vertices.size();
-    report.inputTriangles = soup.triangles.size();
     if (soup.triangles.empty()) throw Error(name + ": mesh has no triangles");
     for (std::size_t i = 0; i < soup.vertices.size(); ++i)
         if (!soup.vertices[i].allFinite())
             throw Error(name + ": vertex " + std::to_string(i) + " has a non-finite coordinate (NaN or Inf)");
+}
 
-    // Weld bit-identical positions (STL stores each triangle's corners separately).
+/// Welds bit-identical positions (STL stores each triangle's corners separately) and drops the
+/// triangles that then repeat a vertex.
+Mesh weld(const Mesh& soup, const std::string& name, MeshReport& report)
+{
     Mesh m;
     std::vector<int> remap(soup.vertices.size());
     std::unordered_map<PosKey, int, PosHash> index;
@@ -124,10 +99,16 @@ Mesh cleanMesh(const Mesh& soup, const std::string& name, const CleanOptions& op
         m.triangles.push_back(w);
     }
     if (m.triangles.empty()) throw Error(name + ": every triangle has zero area");
+    return m;
+}
 
-    // Edge topology.
+using TriangleNeighbours = std::vector<std::vector<std::pair<int, bool>>>;  // per triangle: (neighbour, consistent)
+
+/// The triangles across each manifold edge; refuses an open mesh, warns of non-manifold edges.
+TriangleNeighbours edgeNeighbours(const Mesh& m, const std::string& name, MeshReport& report, const WarningSink& warnings)
+{
     const auto uses = edgeUses(m.triangles);
-    std::vector<std::vector<std::pair<int, bool>>> nbr(m.triangles.size());  // (neighbour, consistent)
+    TriangleNeighbours nbr(m.triangles.size());
     for (std::size_t i = 0; i < uses.size();) {
         std::size_t j = i;
         while (j < uses.size() && uses[j].key == uses[i].key) ++j;
@@ -146,24 +127,33 @@ Mesh cleanMesh(const Mesh& soup, const std::string& name, const CleanOptions& op
                     " boundary edges (holes); close them before import");
     if (report.nonManifoldEdges > 0)
         warn(warnings, name + ": " + std::to_string(report.nonManifoldEdges) + " non-manifold edges");
+    return nbr;
+}
 
-    // Edge-connected shells, each made consistently wound by flipping triangles against its seed.
-    std::vector<int> shellOf(m.triangles.size(), -1);
-    std::vector<char> flip(m.triangles.size(), 0);
-    std::vector<std::vector<int>> shells;
+struct Shells {
+    std::vector<std::vector<int>> triangles;  ///< per shell
+    std::vector<int> shellOf;                 ///< per triangle
+};
+
+/// Edge-connected shells, each made consistently wound by flipping the minority of its triangles.
+Shells orientShells(Mesh& m, const TriangleNeighbours& nbr, const std::string& name, MeshReport& report, const WarningSink& warnings)
+{
+    Shells s;
+    s.shellOf.assign(m.triangles.size(), -1);
+    std::vector<char> flip(m.triangles.size(), 0);  // against the shell's seed
     for (int seed = 0; seed < static_cast<int>(m.triangles.size()); ++seed) {
-        if (shellOf[seed] >= 0) continue;
-        const int id = static_cast<int>(shells.size());
-        shells.emplace_back();
+        if (s.shellOf[seed] >= 0) continue;
+        const int id = static_cast<int>(s.triangles.size());
+        s.triangles.emplace_back();
         std::deque<int> queue{seed};
-        shellOf[seed] = id;
+        s.shellOf[seed] = id;
         while (!queue.empty()) {
             const int t = queue.front();
             queue.pop_front();
-            shells[id].push_back(t);
+            s.triangles[id].push_back(t);
             for (auto [u, consistent] : nbr[t]) {
-                if (shellOf[u] >= 0) continue;
-                shellOf[u] = id;
+                if (s.shellOf[u] >= 0) continue;
+                s.shellOf[u] = id;
                 flip[u] = consistent ? flip[t] : !flip[t];
                 queue.push_back(u);
             }
@@ -172,7 +162,7 @@ Mesh cleanMesh(const Mesh& soup, const std::string& name, const CleanOptions& op
     for (std::size_t t = 0; t < m.triangles.size(); ++t)
         if (flip[t]) std::swap(m.triangles[t][1], m.triangles[t][2]);
     // Flip the minority so that the fewest triangles change within each shell.
-    for (auto& shell : shells) {
+    for (auto& shell : s.triangles) {
         std::size_t nflip = 0;
         for (int t : shell) nflip += flip[t];
         if (2 * nflip > shell.size()) {
@@ -184,8 +174,14 @@ Mesh cleanMesh(const Mesh& soup, const std::string& name, const CleanOptions& op
     if (report.reorientedTriangles > 0)
         warn(warnings, name + ": " + std::to_string(report.reorientedTriangles) +
                            " triangles wound against their neighbours were flipped");
+    return s;
+}
 
-    // Classify shells against the largest one.
+/// Classifies the shells against the largest (the main body, turned outward): voids inside it
+/// (wound inward), stray shells outside it (dropped: keep 0), or an error for a second body.
+std::vector<char> classifyShells(Mesh& m, const std::vector<std::vector<int>>& shells, const std::string& name, const CleanOptions& options,
+                                 MeshReport& report, const WarningSink& warnings)
+{
     std::vector<double> vol(shells.size());
     for (std::size_t s = 0; s < shells.size(); ++s) vol[s] = shellVolume(m, shells[s]);
     std::vector<std::size_t> order(shells.size());
@@ -230,8 +226,12 @@ Mesh cleanMesh(const Mesh& soup, const std::string& name, const CleanOptions& op
         warn(warnings, name + ": dropped " + std::to_string(report.strayShellsDropped) +
                            " stray shell(s) outside the main body, each under " +
                            num(100.0 * options.strayShellFraction) + " % of its volume");
+    return keep;
+}
 
-    // Compact: kept triangles, referenced vertices only.
+/// The kept shells' triangles and the vertices they use, in first-use order.
+Mesh compactShells(const Mesh& m, const std::vector<int>& shellOf, const std::vector<char>& keep)
+{
     Mesh out;
     std::vector<int> newIndex(m.vertices.size(), -1);
     for (std::size_t t = 0; t < m.triangles.size(); ++t) {
@@ -247,8 +247,49 @@ Mesh cleanMesh(const Mesh& soup, const std::string& name, const CleanOptions& op
         }
         out.triangles.push_back(tri);
     }
+    return out;
+}
+
+}  // namespace
+
+double windingNumber(const Mesh& mesh, const std::vector<std::array<int, 3>>& tris,
+                     const Eigen::Vector3d& p)
+{
+    // Van Oosterom & Strackee (1983) solid angle of each triangle seen from p.
+    double omega = 0.0;
+    for (const auto& t : tris) {
+        const Eigen::Vector3d a = mesh.vertices[t[0]] - p, b = mesh.vertices[t[1]] - p,
+                              c = mesh.vertices[t[2]] - p;
+        const double la = a.norm(), lb = b.norm(), lc = c.norm();
+        const double num = a.dot(b.cross(c));
+        const double den = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
+        omega += 2.0 * std::atan2(num, den);
+    }
+    return omega / (4.0 * M_PI);
+}
+
+void validate(const CleanOptions& options)
+{
+    const double f = options.strayShellFraction;
+    if (!(f >= 0.0 && f < 1.0))
+        throw Error("stray-shell fraction " + num(f) + " is out of range (0 to below 1 of the main body's volume)");
+}
+
+Mesh cleanMesh(const Mesh& soup, const std::string& name, const CleanOptions& options,
+               MeshReport& report, const WarningSink& warnings)
+{
+    validate(options);
+    report = MeshReport{};
+    report.inputVertices = soup.vertices.size();
+    report.inputTriangles = soup.triangles.size();
+    checkSoup(soup, name);
+    Mesh m = weld(soup, name, report);
+    const TriangleNeighbours nbr = edgeNeighbours(m, name, report, warnings);
+    const Shells shells = orientShells(m, nbr, name, report, warnings);
+    const std::vector<char> keep = classifyShells(m, shells.triangles, name, options, report, warnings);
+    Mesh out = compactShells(m, shells.shellOf, keep);
     report.weldedVertices = out.vertices.size();
-    report.shells = shells.size() - report.strayShellsDropped;
+    report.shells = shells.triangles.size() - report.strayShellsDropped;
     report.volume = signedVolume(out);
     if (!(report.volume > 0.0)) throw Error(name + ": mesh encloses no material (voids exceed the body)");
     return out;
