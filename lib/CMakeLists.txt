@@ -77,6 +77,12 @@ add_library(lsgrain
   lsgrain/micro/micro_measures.cpp
   lsgrain/micro/analyze_run.cpp
   lsgrain/micro/force_chains.cpp
+  lsgrain/bench/process_memory.cpp
+  lsgrain/bench/dense_mass.cpp
+  lsgrain/bench/shape_bench.cpp
+  lsgrain/bench/abrasion_bench.cpp
+  lsgrain/bench/asperity_bench.cpp
+  lsgrain/bench/wall_compression.cpp
 )
 add_library(lsgrain::lsgrain ALIAS lsgrain)
 target_include_directories(lsgrain PUBLIC

@@ -116,7 +116,8 @@ if(LSGRAIN_HAVE_LIGGGHTS)
   add_test(NAME liggghts.agree COMMAND $<TARGET_FILE:test_liggghts> agree ${LSGRAIN_LIGGGHTS_TMP}/packing_np1.txt
            ${LSGRAIN_LIGGGHTS_TMP}/packing_np2.txt ${LSGRAIN_LIGGGHTS_TMP}/packing_np4.txt)
   set_tests_properties(liggghts.agree PROPERTIES FIXTURES_REQUIRED liggghts_packing)
-  set_tests_properties(liggghts.pair.np1 liggghts.pair.np2 liggghts.packing.np1 liggghts.packing.np2 liggghts.packing.np4 liggghts.agree
+  add_test(NAME liggghts.settings COMMAND $<TARGET_FILE:test_liggghts> settings)
+  set_tests_properties(liggghts.settings liggghts.pair.np1 liggghts.pair.np2 liggghts.packing.np1 liggghts.packing.np2 liggghts.packing.np4 liggghts.agree
                        PROPERTIES LABELS liggghts ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 else()
   message(STATUS "lsgrain: the LIGGGHTS tests are skipped: LIGGGHTS or MPI not found")

@@ -61,3 +61,27 @@ TEST_CASE("symmetric top: body-frame precession at (I3 - I1)/I1 w3, second order
     CHECK(e1 < 1e-4);
     CHECK(e1 / e2 == Approx(4.0).epsilon(0.15));  // second order
 }
+
+TEST_CASE("dampedKick: global damping, then Cundall's local damping per component, then the kick", "[dem]")
+{
+    // A spherical body (I = 1), so the angular velocity is L / I in any orientation.
+    lsgrain::Body b;
+    b.v = Eigen::Vector3d(1, -2, 0);
+    b.w = Eigen::Vector3d(0, 3, -1);
+    const double m = 2, h = 0.5;
+    const Eigen::Vector3d I(1, 1, 1), F(4, 4, 4), T(-2, 2, 6);
+    lsgrain::Body g = b, l = b, none = b;
+    lsgrain::dampedKick(g, m, I, F, T, {0, 0.5}, h);
+    // F - c m v = (4, 4, 4) - 0.5 * 2 * (1, -2, 0) = (3, 6, 4); T - c I w = (-2, 2, 6) - 0.5 (0, 3, -1) = (-2, 0.5, 6.5)
+    CHECK((g.v - (b.v + Eigen::Vector3d(3, 6, 4) / m * h)).norm() < 1e-15);  // exact in binary: rounding only
+    CHECK((g.w - (b.w + Eigen::Vector3d(-2, 0.5, 6.5) * h)).norm() < 1e-14);  // through the rotation: rounding only
+    lsgrain::dampedKick(l, m, I, F, T, {0.25, 0}, h);
+    // F_k - 0.25 |F_k| sign(v_k) = (3, 5, 4); T_k - 0.25 |T_k| sign(w_k) = (-2, 1.5, 7.5)
+    CHECK((l.v - (b.v + Eigen::Vector3d(3, 5, 4) / m * h)).norm() < 1e-15);
+    CHECK((l.w - (b.w + Eigen::Vector3d(-2, 1.5, 7.5) * h)).norm() < 1e-14);
+    lsgrain::dampedKick(none, m, I, F, T, {}, h);
+    lsgrain::Body plain = b;
+    lsgrain::kick(plain, m, I, F, T, h);
+    CHECK(none.v == plain.v);  // no damping: kick() itself, bit for bit
+    CHECK(none.w == plain.w);
+}

@@ -1,84 +1,23 @@
 // lsgrain bench shape FILES...: time the shape pipeline per particle on one core, against a
 // dense baseline (Appendix A.2 summed over every voxel of the bounding box, as a dense script
-// would) run in the same invocation.
+// would) run in the same invocation (bench/shape_bench.h); bench abrade (bench/abrasion_bench.h);
+// bench compare.
 #include "commands.h"
 #include "options.h"
 
-#include "lsgrain/abrasion/abrade_levels.h"
+#include "lsgrain/bench/abrasion_bench.h"
+#include "lsgrain/bench/shape_bench.h"
 #include "lsgrain/io/vdb_file.h"
 #include "lsgrain/levelset/diagnostics.h"
 #include "lsgrain/levelset/grid_mass.h"
-#include "lsgrain/levelset/heaviside.h"
-#include "lsgrain/particle.h"
-#include "lsgrain/shape/measure_level_set.h"
 
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <openvdb/tools/LevelSetSphere.h>
-#include <openvdb/tools/SignedFloodFill.h>
 #include <tbb/global_control.h>
 
 namespace lsgrain::cli {
 namespace {
-
-double seconds(std::chrono::steady_clock::time_point t0)
-{
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-/// Baseline: dense A.2-A.4 (volume, first and second moments) over every voxel of the active
-/// bounding box, one accessor lookup per voxel, as a dense script does. Returns the volume.
-double denseVolume(const openvdb::FloatGrid& grid, double eps)
-{
-    const auto bbox = grid.evalActiveVoxelBoundingBox();
-    auto acc = grid.getConstAccessor();
-    double s0 = 0, s1[3] = {0, 0, 0}, s2[6] = {0, 0, 0, 0, 0, 0};
-    for (auto it = bbox.begin(); it; ++it) {
-        const double w = heaviside(-double(acc.getValue(*it)), eps);
-        if (w == 0.0) continue;
-        const double x = (*it)[0], y = (*it)[1], z = (*it)[2];
-        s0 += w;
-        s1[0] += w * x, s1[1] += w * y, s1[2] += w * z;
-        s2[0] += w * x * x, s2[1] += w * y * y, s2[2] += w * z * z;
-        s2[3] += w * x * y, s2[4] += w * x * z, s2[5] += w * y * z;
-    }
-    const double g = grid.voxelSize()[0];
-    volatile double keep = s1[0] + s1[1] + s1[2] + s2[0] + s2[1] + s2[2] + s2[3] + s2[4] + s2[5];
-    (void)keep;
-    return s0 * g * g * g;
-}
-
-/// The abrasion benchmark's particle (../shared/bench/abrasion): unit cube rounded by r = 0.15,
-/// D/dx = 50, 4 voxels of padding, voxel (i,j,k) sampling the SDF at i dx - c (as the baselines do).
-openvdb::FloatGrid::Ptr benchCube(double halfWidth)
-{
-    const double r = 0.15, a = 1 - 2 * r;
-    const double V = a * a * a + 6 * a * a * r + 3 * M_PI * a * r * r + 4.0 / 3 * M_PI * r * r * r;
-    const double dx = std::cbrt(6 * V / M_PI) / 50;
-    const int n = int(std::ceil(1.0 / dx)) + 1 + 8;
-    const double c = 0.5 * (n - 1) * dx;
-    openvdb::initialize();
-    auto g = openvdb::FloatGrid::create(float(halfWidth * dx));
-    g->setTransform(openvdb::math::Transform::createLinearTransform(dx));
-    g->setGridClass(openvdb::GRID_LEVEL_SET);
-    auto acc = g->getAccessor();
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j)
-            for (int k = 0; k < n; ++k) {
-                const double p[3] = {i * dx - c, j * dx - c, k * dx - c};
-                double q[3], o = 0, m = -1e9;
-                for (int d = 0; d < 3; ++d) {
-                    q[d] = std::abs(p[d]) - (0.5 - r);
-                    o += std::max(q[d], 0.0) * std::max(q[d], 0.0);
-                    m = std::max(m, q[d]);
-                }
-                const double sd = std::sqrt(o) + std::min(m, 0.0) - r;
-                if (std::abs(sd) < halfWidth * dx) acc.setValue(openvdb::Coord(i, j, k), float(sd));
-            }
-    openvdb::tools::signedFloodFill(g->tree());
-    return g;
-}
 
 void addAbrasionBench(CLI::App& bench)
 {
@@ -97,22 +36,17 @@ void addAbrasionBench(CLI::App& bench)
     ab->add_option("--shape", *shape, "cube (the baselines' rounded cube) or sphere (D = 1 m, dx = 0.02 m)")
         ->check(CLI::IsMember({"cube", "sphere"}))->capture_default_str();
     ab->callback([out, flow, shape] {
-        const auto cube = *shape == "cube" ? benchCube(5.0)
+        const auto cube = *shape == "cube" ? roundedCubeLevelSet(5.0)
                                            : openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(0.5f, openvdb::Vec3f(0.0f), 0.02f, 5.0f);
         AbrasionOptions o;
         o.flow = *flow;
-        const auto t0 = std::chrono::steady_clock::now();
-        const auto levels = abradeToLevels(*cube, o);
+        const AbrasionBench bench = benchAbrasion(*cube, o);
+        const auto& levels = bench.levels;
         const std::uint64_t updates = levels.back().voxelUpdates;
-        const std::int64_t redist = levels.back().redistancings;
-        const double wall = seconds(t0);
-        // Gauss-Bonnet: a convex body loses volume at 4 pi b, so 30 % takes 0.3 V0 / (4 pi b).
-        const double V0 = massProperties(*cube, 1.0).volume;
-        const double lossEnd = levels.back().massLossPct / 100.0;
-        std::printf("RESULT gauss_bonnet rate_error=%+.3f %%\n",
-                    100.0 * (lossEnd * V0 / levels.back().time / (4.0 * M_PI * o.flow.b) - 1.0));
+        const double wall = bench.wallSeconds;
+        std::printf("RESULT gauss_bonnet rate_error=%+.3f %%\n", 100.0 * bench.rateError);
         std::printf("RESULT lsgrain steps=%lld redistancings=%lld wall=%.3fs voxel_updates=%.4g updates_per_s=%.4e threads=%d\n",
-                    (long long)levels.back().steps, (long long)redist, wall, double(updates), updates / wall,
+                    (long long)levels.back().steps, (long long)levels.back().redistancings, wall, double(updates), updates / wall,
                     int(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
         openvdb::GridPtrVec grids;
         for (std::size_t k = 1; k < levels.size(); ++k) {
@@ -166,27 +100,13 @@ void addBenchCommand(CLI::App& app)
                     "total_s", "mass_s", "dense_s", "ratio");
         double sum = 0, worst = 0;
         for (const auto& path : args->inputs) {
-            auto t0 = std::chrono::steady_clock::now();
-            const LoadedMesh lm = loadMesh(path, args->particle.load());
-            const double tLoad = seconds(t0);
-            t0 = std::chrono::steady_clock::now();
-            auto grid = makeParticle(lm, opts);
-            const double tLset = seconds(t0);
-            t0 = std::chrono::steady_clock::now();
-            const ShapeRecord r = measureLevelSet(*grid, opts.density, opts.epsilonVoxels);
-            const double tMeas = seconds(t0);
-            t0 = std::chrono::steady_clock::now();
-            (void)massProperties(*grid, opts.density, opts.epsilonVoxels);  // timed: the sparse mass sum
-            const double tMass = seconds(t0);
-            t0 = std::chrono::steady_clock::now();
-            const double vDense = denseVolume(*grid, opts.epsilonVoxels * grid->voxelSize()[0]);
-            const double tDense = seconds(t0);
-            const double total = tLoad + tLset + tMeas;
+            const ShapeBench b = benchShapeFile(path, args->particle.load(), opts);
+            const double total = b.total();
             sum += total;
             worst = std::max(worst, total);
             std::printf("%-26s %8zu %7.3f %7.3f %7.3f %7.3f | %9.4f %9.4f %6.1fx  (V %.4g vs dense A.2 %.4g m^3)\n",
-                        std::filesystem::path(path).filename().c_str(), lm.mesh.triangles.size(), tLoad, tLset, tMeas,
-                        total, tMass, tDense, tDense / tMass, r.mass.volume, vDense);
+                        std::filesystem::path(path).filename().c_str(), b.triangles, b.load, b.levelSet, b.measure, total, b.sparseMass,
+                        b.denseMass, b.denseMass / b.sparseMass, b.volume, b.denseVolume);
         }
         const double n = double(args->inputs.size());
         std::printf("mean %.3f s per particle, worst %.3f s, on %d thread(s); target 1 s: mean is %.2fx the budget\n",

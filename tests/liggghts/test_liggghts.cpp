@@ -10,10 +10,12 @@
 //                                        and integrator: positions and orientations within 1e-9;
 //                                        linear and angular momentum conserved; the state to OUT
 //   test_liggghts agree OUT...           the runs' states agree within 1e-9
+//   test_liggghts settings               pair_style lsgrain's arguments read back bit for bit
 // Prints every measured number; exit 0 = pass.
 #include "liggghts_session.h"
 
 #include "lsgrain/liggghts/fix_lsgrain_walls.h"
+#include "lsgrain/liggghts/pair_lsgrain.h"
 
 #include "lammps.h"
 #include "modify.h"
@@ -29,6 +31,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <random>
 #include <string>
@@ -423,6 +426,28 @@ void agreeTest(const std::vector<std::string>& files)
     }
 }
 
+// pairSettingsArguments -> parsePairSettings gives every setting back, each double bit for bit
+// (values whose shortest decimal needs 17 digits, a subnormal, the extremes).
+void settingsTest()
+{
+    LiggghtsPairSettings s;
+    s.library = "/tmp/lib/shapes.txt", s.grid = "A30.0", s.density = 2650.0 / 3, s.scale = 0.1 + 0.2, s.margin = 1e-300 / 3;
+    s.nodes = 2000, s.friction = std::nextafter(0.5, 1.0), s.bothDirections = false, s.setAtoms = false;
+    s.law.mode = LinearLawParams::Mode::traction, s.law.kn = 4e6 * 2000 / 3.0e-4, s.law.ks = 4.9e-324, s.law.knArea = 1.7976931348623157e308;
+    s.law.ksArea = 1.0 / 7, s.law.noAttraction = true, s.law.restitution = 0, s.law.dampingRatio = std::sqrt(2.0) / 10;
+    const LiggghtsPairSettings r = parsePairSettings(pairSettingsArguments(s));
+    auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+    check(r.library == s.library && r.grid == s.grid && r.nodes == s.nodes && r.bothDirections == s.bothDirections && r.setAtoms == s.setAtoms &&
+              r.law.mode == s.law.mode && r.law.noAttraction == s.law.noAttraction,
+          "pair settings round trip: names, counts and flags");
+    check(same(r.density, s.density) && same(r.scale, s.scale) && same(r.margin, s.margin) && same(r.friction, s.friction) &&
+              same(r.law.kn, s.law.kn) && same(r.law.ks, s.law.ks) && same(r.law.knArea, s.law.knArea) && same(r.law.ksArea, s.law.ksArea) &&
+              same(r.law.restitution, s.law.restitution) && same(r.law.dampingRatio, s.law.dampingRatio),
+          "pair settings round trip: every number bit for bit");
+    s.law.restitution = 0.1 * 3;  // the other damping keyword
+    check(same(parsePairSettings(pairSettingsArguments(s)).law.restitution, s.law.restitution), "pair settings round trip: restitution");
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
@@ -435,7 +460,8 @@ int main(int argc, char** argv)
         if (mode == "pair" && argc == 4) pairTest(argv[2], argv[3]), wallTest(argv[2], argv[3]), rotationTest(argv[2], argv[3]);
         else if (mode == "packing" && argc == 5) packingTest(argv[2], argv[3], argv[4]);
         else if (mode == "agree" && argc >= 4) agreeTest(std::vector<std::string>(argv + 2, argv + argc));
-        else check(false, "usage: test_liggghts pair DIR ASSETS | packing DIR ASSETS OUT | agree OUT...");
+        else if (mode == "settings") settingsTest();
+        else check(false, "usage: test_liggghts pair DIR ASSETS | packing DIR ASSETS OUT | agree OUT... | settings");
     } catch (const std::exception& e) {
         check(false, std::string("exception: ") + e.what());
     }

@@ -28,18 +28,9 @@ namespace {
 constexpr int kBodyWidth = 14;  // shape, x3, q (w x y z), v3, w3
 constexpr int kWallWidth = 6;   // point3, normal3
 
-std::string format(const char* f, double a)
-{
-    char b[64];
-    std::snprintf(b, sizeof b, f, a);
-    return b;
-}
-
 std::string vec(const Eigen::Vector3d& v)
 {
-    char b[100];
-    std::snprintf(b, sizeof b, "%.17g %.17g %.17g", v[0], v[1], v[2]);
-    return b;
+    return exactNumber(v[0]) + " " + exactNumber(v[1]) + " " + exactNumber(v[2]);
 }
 
 // fix lsgrain/walls with the six planes (point, normal each) of `walls`.
@@ -137,14 +128,11 @@ std::string LiggghtsEngine::pairStyleCommand(const std::string& dir, double marg
 {
     // pair_style lsgrain with the run's law (friction 0 until control() says otherwise): built by
     // the leader, sent to every rank. The text is the pair's restart record too (pair_lsgrain.h).
-    const LinearLawParams& p = o_.law;
-    const char* modes[] = {"node", "traction", "deepest"};
-    std::string ps = "pair_style lsgrain library " + dir + "/liggghts/shapes.txt density " + format("%.17g", o_.density) + " nodes " +
-                     std::to_string(o_.nodes) + " law " + modes[int(p.mode)] + " kn " + format("%.17g", p.kn) + " ks " + format("%.17g", p.ks) +
-                     " kn_area " + format("%.17g", p.knArea) + " ks_area " + format("%.17g", p.ksArea) + " no_attraction " +
-                     (p.noAttraction ? "yes" : "no") + " friction 0 both_directions " + (o_.bothDirections ? "yes" : "no") + " margin " +
-                     format("%.17g", margin);
-    ps += p.restitution > 0 ? " restitution " + format("%.17g", p.restitution) : " damping_ratio " + format("%.17g", p.dampingRatio);
+    LiggghtsPairSettings s;
+    s.library = dir + "/liggghts/shapes.txt", s.density = o_.density, s.nodes = o_.nodes, s.law = o_.law;
+    s.friction = 0, s.bothDirections = o_.bothDirections, s.margin = margin;
+    std::string ps = "pair_style lsgrain";
+    for (const std::string& a : pairSettingsArguments(s)) ps += " " + a;
     return ps;
 }
 
@@ -159,7 +147,7 @@ void LiggghtsEngine::defineStyles(const std::string& pairStyle, double dt)
     command(pairStyle);
     command("pair_coeff * *");
     pair_ = dynamic_cast<PairLsgrain*>(lmp_->force->pair);
-    command("timestep " + format("%.17g", dt));
+    command("timestep " + exactNumber(dt));
 }
 
 void LiggghtsEngine::start(const Simulation& sim, const std::string& dir)
@@ -211,8 +199,8 @@ void LiggghtsEngine::doStart(const Message& m)
     for (const char* c : {"units si", "atom_style hybrid granular ellipsoid", "atom_modify map array sort 0 0", "boundary m m m", "newton off",
                           "communicate single vel yes"})
         command(c);
-    command("region lsgrain_box block " + format("%.17g", lo.x()) + " " + format("%.17g", hi.x()) + " " + format("%.17g", lo.y()) + " " +
-            format("%.17g", hi.y()) + " " + format("%.17g", lo.z()) + " " + format("%.17g", hi.z()) + " units box");
+    command("region lsgrain_box block " + exactNumber(lo.x()) + " " + exactNumber(hi.x()) + " " + exactNumber(lo.y()) + " " +
+            exactNumber(hi.y()) + " " + exactNumber(lo.z()) + " " + exactNumber(hi.z()) + " units box");
     command("create_box " + std::to_string(types) + " lsgrain_box");
     for (int k = 0; k < n; ++k) {
         const double* b = bodies + kBodyWidth * k;
@@ -243,7 +231,7 @@ void LiggghtsEngine::doStart(const Message& m)
         atom->radius[i] = s.boundingRadius();
         atom->rmass[i] = s.mass();
     }
-    command("neighbor " + format("%.17g", 0.1 * rmin) + " bin");  // Simulation's broad-phase skin
+    command("neighbor " + exactNumber(0.1 * rmin) + " bin");  // Simulation's broad-phase skin
     command("neigh_modify delay 0 every 1 check yes");
     defineIntegrator(damping);
     command(wallsCommand(walls));
@@ -279,7 +267,7 @@ void LiggghtsEngine::doResume(const Message& m)
     defineStyles(m.strings[2], m.numbers[0]);
     double rmin = 1e300;
     for (const auto& s : pair_->shapes()) rmin = std::min(rmin, s->boundingRadius());
-    command("neighbor " + format("%.17g", 0.1 * rmin) + " bin");
+    command("neighbor " + exactNumber(0.1 * rmin) + " bin");
     command("neigh_modify delay 0 every 1 check yes");
     defineIntegrator({m.numbers[4], m.numbers[5]});
     // The same walls: read_restart gives their positions, velocities and per-atom histories back.

@@ -270,8 +270,7 @@ void PairLsgrain::sumLoads()
 void PairLsgrain::setFriction(double mu)
 {
     s_.friction = mu;
-    char b[40];
-    std::snprintf(b, sizeof b, "%.17g", mu);
+    const std::string b = exactNumber(mu);
     for (std::size_t k = 0; k + 1 < args_.size(); k += 2)
         if (args_[k] == "friction") {
             args_[k + 1] = b;

@@ -48,6 +48,14 @@ struct LiggghtsPairSettings {
 /// Parses the arguments (liggghts/pair_settings.cpp); throws lsgrain::Error naming the bad or unknown keyword.
 LiggghtsPairSettings parsePairSettings(const std::vector<std::string>& args);
 
+/// The arguments parsePairSettings reads back to `s`, every number bit for bit: the one writer of
+/// pair_style lsgrain's text (a host's command, the restart record's friction). The text is the
+/// pair's channel because LIGGGHTS rebuilds a pair from it (read_restart).
+std::vector<std::string> pairSettingsArguments(const LiggghtsPairSettings& s);
+
+/// x as "%.17g", which strtod reads back as the same double.
+std::string exactNumber(double x);
+
 /// The shape files a library file lists (one per line, relative to its folder; '#' comments).
 /// Throws lsgrain::Error naming the file and line.
 std::vector<std::string> readShapeLibraryFile(const std::string& path);

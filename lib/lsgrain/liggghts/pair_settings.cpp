@@ -3,6 +3,7 @@
 #include "lsgrain/error.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -66,6 +67,29 @@ LiggghtsPairSettings parsePairSettings(const std::vector<std::string>& a)
     if (s.law.mode != LinearLawParams::Mode::traction && !(haveKn && haveKs))
         throw Error("pair_style lsgrain: 'kn' and 'ks' (N/m) are required");
     return s;
+}
+
+std::string exactNumber(double x)
+{
+    char b[32];
+    std::snprintf(b, sizeof b, "%.17g", x);
+    return b;
+}
+
+std::vector<std::string> pairSettingsArguments(const LiggghtsPairSettings& s)
+{
+    const LinearLawParams& p = s.law;
+    const char* modes[] = {"node", "traction", "deepest"};
+    std::vector<std::string> a = {"library", s.library, "density", exactNumber(s.density), "nodes", std::to_string(s.nodes), "law",
+                                  modes[int(p.mode)], "kn", exactNumber(p.kn), "ks", exactNumber(p.ks), "kn_area", exactNumber(p.knArea),
+                                  "ks_area", exactNumber(p.ksArea), "no_attraction", p.noAttraction ? "yes" : "no", "friction",
+                                  exactNumber(s.friction), "both_directions", s.bothDirections ? "yes" : "no", "margin", exactNumber(s.margin)};
+    if (p.restitution > 0) a.insert(a.end(), {"restitution", exactNumber(p.restitution)});
+    else a.insert(a.end(), {"damping_ratio", exactNumber(p.dampingRatio)});
+    if (!s.grid.empty()) a.insert(a.end(), {"grid", s.grid});
+    if (s.scale != 1) a.insert(a.end(), {"scale", exactNumber(s.scale)});
+    if (!s.setAtoms) a.insert(a.end(), {"set_atoms", "no"});
+    return a;
 }
 
 std::vector<std::string> readShapeLibraryFile(const std::string& path)
