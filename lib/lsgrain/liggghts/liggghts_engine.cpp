@@ -28,18 +28,9 @@ namespace {
 constexpr int kBodyWidth = 14;  // shape, x3, q (w x y z), v3, w3
 constexpr int kWallWidth = 6;   // point3, normal3
 
-std::string format(const char* f, double a)
-{
-    char b[64];
-    std::snprintf(b, sizeof b, f, a);
-    return b;
-}
-
 std::string vec(const Eigen::Vector3d& v)
 {
-    char b[100];
-    std::snprintf(b, sizeof b, "%.17g %.17g %.17g", v[0], v[1], v[2]);
-    return b;
+    return exactNumber(v[0]) + " " + exactNumber(v[1]) + " " + exactNumber(v[2]);
 }
 
 // fix lsgrain/walls with the six planes (point, normal each) of `walls`.
@@ -133,19 +124,22 @@ void LiggghtsEngine::open(const std::string& dir)
     registerLiggghtsStyles(lmp_);
 }
 
-std::vector<std::string> LiggghtsEngine::styleCommands(const std::string& dir, double margin) const
+std::string LiggghtsEngine::pairStyleCommand(const std::string& dir, double margin) const
 {
-    // pair_style lsgrain with the run's law (friction 0 until control() says otherwise), and the
-    // integrator: built by the leader, sent to every rank.
-    const LinearLawParams& p = o_.law;
-    const char* modes[] = {"node", "traction", "deepest"};
-    std::string ps = "pair_style lsgrain library " + dir + "/liggghts/shapes.txt density " + format("%.17g", o_.density) + " nodes " +
-                     std::to_string(o_.nodes) + " law " + modes[int(p.mode)] + " kn " + format("%.17g", p.kn) + " ks " + format("%.17g", p.ks) +
-                     " kn_area " + format("%.17g", p.knArea) + " ks_area " + format("%.17g", p.ksArea) + " no_attraction " +
-                     (p.noAttraction ? "yes" : "no") + " friction 0 both_directions " + (o_.bothDirections ? "yes" : "no") + " margin " +
-                     format("%.17g", margin);
-    ps += p.restitution > 0 ? " restitution " + format("%.17g", p.restitution) : " damping_ratio " + format("%.17g", p.dampingRatio);
-    return {ps, "fix lsgrain_nve all lsgrain/nve local_damping " + format("%.17g", o_.localDamping)};
+    // pair_style lsgrain with the run's law (friction 0 until control() says otherwise): built by
+    // the leader, sent to every rank. The text is the pair's restart record too (pair_lsgrain.h).
+    LiggghtsPairSettings s;
+    s.library = dir + "/liggghts/shapes.txt", s.density = o_.density, s.nodes = o_.nodes, s.law = o_.law;
+    s.friction = 0, s.bothDirections = o_.bothDirections, s.margin = margin;
+    std::string ps = "pair_style lsgrain";
+    for (const std::string& a : pairSettingsArguments(s)) ps += " " + a;
+    return ps;
+}
+
+void LiggghtsEngine::defineIntegrator(const Damping& damping)
+{
+    command("fix lsgrain_nve all lsgrain/nve");
+    dynamic_cast<FixLsgrainNve*>(lmp_->modify->fix[lmp_->modify->find_fix("lsgrain_nve")])->damping = damping;
 }
 
 void LiggghtsEngine::defineStyles(const std::string& pairStyle, double dt)
@@ -153,7 +147,7 @@ void LiggghtsEngine::defineStyles(const std::string& pairStyle, double dt)
     command(pairStyle);
     command("pair_coeff * *");
     pair_ = dynamic_cast<PairLsgrain*>(lmp_->force->pair);
-    command("timestep " + format("%.17g", dt));
+    command("timestep " + exactNumber(dt));
 }
 
 void LiggghtsEngine::start(const Simulation& sim, const std::string& dir)
@@ -172,7 +166,8 @@ void LiggghtsEngine::start(const Simulation& sim, const std::string& dir)
     }
     Message m;
     m.op = kStart;
-    m.numbers = {sim.dt(), sim.nodeMargin(), double(sim.bodies().size()), double(sim.shapes().size()), double(sim.steps()), sim.time()};
+    m.numbers = {sim.dt(), sim.nodeMargin(), double(sim.bodies().size()), double(sim.shapes().size()), double(sim.steps()), sim.time(),
+                 o_.damping.local, o_.damping.global};
     time_ = sim.time(), dt_ = sim.dt();
     for (const Body& b : sim.bodies()) {
         m.numbers.push_back(b.shape);
@@ -184,8 +179,7 @@ void LiggghtsEngine::start(const Simulation& sim, const std::string& dir)
     for (const Wall& w : sim.walls())
         for (const Eigen::Vector3d* v : {&w.point, &w.normal})
             for (int k = 0; k < 3; ++k) m.numbers.push_back((*v)[k]);
-    m.strings = {abs};
-    for (const std::string& c : styleCommands(abs, sim.nodeMargin())) m.strings.push_back(c);
+    m.strings = {abs, pairStyleCommand(abs, sim.nodeMargin())};
     broadcast(m);
     execute(m);
 }
@@ -196,7 +190,8 @@ void LiggghtsEngine::doStart(const Message& m)
     const double dt = m.numbers[0];  // m.numbers[1], the margin, is in the pair_style command
     const int n = int(m.numbers[2]), types = int(m.numbers[3]);
     steps0_ = long(m.numbers[4]);
-    const double* bodies = &m.numbers[6];
+    const Damping damping{m.numbers[6], m.numbers[7]};
+    const double* bodies = &m.numbers[8];
     const double* walls = bodies + kBodyWidth * n;
     Eigen::Vector3d lo(walls[0], walls[2 * kWallWidth + 1], walls[4 * kWallWidth + 2]), hi(walls[kWallWidth], walls[3 * kWallWidth + 1], walls[5 * kWallWidth + 2]);
     const Eigen::Vector3d pad = 0.05 * (hi - lo);
@@ -204,8 +199,8 @@ void LiggghtsEngine::doStart(const Message& m)
     for (const char* c : {"units si", "atom_style hybrid granular ellipsoid", "atom_modify map array sort 0 0", "boundary m m m", "newton off",
                           "communicate single vel yes"})
         command(c);
-    command("region lsgrain_box block " + format("%.17g", lo.x()) + " " + format("%.17g", hi.x()) + " " + format("%.17g", lo.y()) + " " +
-            format("%.17g", hi.y()) + " " + format("%.17g", lo.z()) + " " + format("%.17g", hi.z()) + " units box");
+    command("region lsgrain_box block " + exactNumber(lo.x()) + " " + exactNumber(hi.x()) + " " + exactNumber(lo.y()) + " " +
+            exactNumber(hi.y()) + " " + exactNumber(lo.z()) + " " + exactNumber(hi.z()) + " units box");
     command("create_box " + std::to_string(types) + " lsgrain_box");
     for (int k = 0; k < n; ++k) {
         const double* b = bodies + kBodyWidth * k;
@@ -236,9 +231,9 @@ void LiggghtsEngine::doStart(const Message& m)
         atom->radius[i] = s.boundingRadius();
         atom->rmass[i] = s.mass();
     }
-    command("neighbor " + format("%.17g", 0.1 * rmin) + " bin");  // Simulation's broad-phase skin
+    command("neighbor " + exactNumber(0.1 * rmin) + " bin");  // Simulation's broad-phase skin
     command("neigh_modify delay 0 every 1 check yes");
-    command(m.strings[2]);
+    defineIntegrator(damping);
     command(wallsCommand(walls));
     walls_ = dynamic_cast<FixLsgrainWalls*>(lmp_->modify->fix[lmp_->modify->find_fix("lsgrain_walls")]);
     walls_->setBoxAreas(true);
@@ -252,13 +247,12 @@ void LiggghtsEngine::resume(const Simulation& sim, const std::string& dir)
     if (!std::filesystem::is_regular_file(path)) throw Error(path + ": no LIGGGHTS restart file for the checkpoint's step " + std::to_string(sim.steps()));
     Message m;
     m.op = kResume;
-    m.numbers = {sim.dt(), sim.nodeMargin(), double(sim.steps()), sim.time()};
+    m.numbers = {sim.dt(), sim.nodeMargin(), double(sim.steps()), sim.time(), o_.damping.local, o_.damping.global};
     time_ = sim.time(), dt_ = sim.dt();
     for (const Wall& w : sim.walls())
         for (const Eigen::Vector3d* v : {&w.point, &w.normal})
             for (int k = 0; k < 3; ++k) m.numbers.push_back((*v)[k]);
-    m.strings = {abs, path};
-    for (const std::string& c : styleCommands(abs, sim.nodeMargin())) m.strings.push_back(c);
+    m.strings = {abs, path, pairStyleCommand(abs, sim.nodeMargin())};
     broadcast(m);
     execute(m);
 }
@@ -273,11 +267,11 @@ void LiggghtsEngine::doResume(const Message& m)
     defineStyles(m.strings[2], m.numbers[0]);
     double rmin = 1e300;
     for (const auto& s : pair_->shapes()) rmin = std::min(rmin, s->boundingRadius());
-    command("neighbor " + format("%.17g", 0.1 * rmin) + " bin");
+    command("neighbor " + exactNumber(0.1 * rmin) + " bin");
     command("neigh_modify delay 0 every 1 check yes");
-    command(m.strings[3]);
+    defineIntegrator({m.numbers[4], m.numbers[5]});
     // The same walls: read_restart gives their positions, velocities and per-atom histories back.
-    command(wallsCommand(&m.numbers[4]));
+    command(wallsCommand(&m.numbers[6]));
     walls_ = dynamic_cast<FixLsgrainWalls*>(lmp_->modify->fix[lmp_->modify->find_fix("lsgrain_walls")]);
     walls_->setBoxAreas(true);
     command("thermo_modify lost error");
