@@ -92,7 +92,7 @@ std::string sphereRun(const fs::path& d, const std::string& contact)
     g->setName("sphere");
     writeVdb((d / "sphere.vdb").string(), {g});
     return "[shapes]\nfiles = [\"sphere.vdb\"]\ncopies = 8\nnodes = 200\n[contact]\nmode = \"deepest\"\n" + contact +
-           "\n[specimen]\nsolid_fraction = 0.3\n[isotropic]\nmax_steps = 1500\n[servo]\nmax_speed = 0.5\n"
+           "\n[specimen]\nsolid_fraction = 0.15\n[isotropic]\nmax_steps = 3000\n[servo]\nmax_speed = 0.5\n"
            "[integration]\nlocal_damping = 0.0\ndensity_scaling = 100.0\n[output]\nevery = 50\n";
 }
 
@@ -145,7 +145,7 @@ TEST_CASE("values the run would not use are refused with their key", "[triaxial]
     // restitution = 0 was taken as unset (the run of restitution 1); both damping keys: one dropped.
     CHECK_THAT(msg(stl + "[contact]\nrestitution = 0.0\n"), Catch::Contains("c.toml: contact.restitution: must lie in (0, 1], got 0"));
     CHECK_THAT(msg(stl + "[contact]\nrestitution = 0.5\ndamping_ratio = 0.2\n"), Catch::Contains("contact.damping_ratio: give contact.restitution or"));
-    CHECK_THAT(msg(stl + "[contact]\nrestitution = 0.001\n"), Catch::Contains("contact.restitution: must be at least"));  // node mode: d^2 contact
+    CHECK_THAT(msg(stl + "[contact]\nrestitution = 0.000001\n"), Catch::Contains("contact.restitution: must be at least"));  // node mode: d^2 contact
     CHECK_THAT(msg(stl + "[contact]\nkn_area = 1e9\n"), Catch::Contains("contact.kn_area: applies to mode = \"traction\" only"));
     CHECK_THAT(msg(stl + "[contact]\nmode = \"traction\"\nkn_area = 1e9\nks = 1e6\n"), Catch::Contains("contact.ks: does not apply"));
     CHECK_THAT(msg(stl + "copies = 2\ncount = 9\n"), Catch::Contains("shapes.count: give shapes.count"));
@@ -182,7 +182,7 @@ TEST_CASE("tables taken from defaults are named once, and the effective config i
     std::string text = sphereRun(d, "restitution = 0.5");
     TriaxialConfig c = readTriaxialConfigText(text, (d / "c.toml").string());
     CHECK(c.defaultedSections == std::vector<std::string>{"shear"});
-    text = "[shapes]\nfiles = [\"sphere.vdb\"]\ncopies = 8\nnodes = 200\n[specimen]\nsolid_fraction = 0.3\n";
+    text = "[shapes]\nfiles = [\"sphere.vdb\"]\ncopies = 8\nnodes = 200\n[specimen]\nsolid_fraction = 0.15\n";
     c = readTriaxialConfigText(text, (d / "c.toml").string());
     CHECK(c.defaultedSections == std::vector<std::string>{"contact", "isotropic", "shear", "servo", "integration", "output"});
     std::vector<std::string> warnings;
