@@ -154,7 +154,9 @@ TEST_CASE("triaxial config: count, copies and a folder given as the config", "[t
     CHECK(parse("count = 1e7\n").find("shapes.count: must be an integer") != std::string::npos);
     CHECK(parse("count = -3\n").find("shapes.count: must lie in") != std::string::npos);
     CHECK(parse("copies = 600000\n").find("shapes.copies: 2 shapes x 600000 copies is above the maximum of 1000000 bodies") != std::string::npos);
-    CHECK(parse("count = 1000000\ncopies = 600000\n").empty());  // count wins over copies
+    // Both: one would be dropped, so the config is refused.
+    CHECK(parse("count = 1000000\ncopies = 600000\n").find("shapes.count: give shapes.count (bodies in all) or shapes.copies") != std::string::npos);
+    CHECK(parse("count = 1000000\n").empty());
     CHECK(readTriaxialConfig((d / "c.toml").string()).path == (d / "c.toml").string());
     CHECK(message([&] { readTriaxialConfig(d.string()); }) == d.string() + ": is a directory, not a TOML config");
 }
