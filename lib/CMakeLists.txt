@@ -77,6 +77,8 @@ add_library(lsgrain
   lsgrain/micro/micro_measures.cpp
   lsgrain/micro/analyze_run.cpp
   lsgrain/micro/force_chains.cpp
+  lsgrain/io/input_file.cpp
+  lsgrain/levelset/widen_band.cpp
 )
 add_library(lsgrain::lsgrain ALIAS lsgrain)
 target_include_directories(lsgrain PUBLIC

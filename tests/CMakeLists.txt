@@ -34,6 +34,7 @@ add_executable(lsgrain_tests
   test_reliability.cpp
   test_check_vdb_file.cpp
   test_triaxial_study.cpp
+  test_input_checks.cpp
   dem_support.cpp
 )
 find_package(ZLIB REQUIRED)  # the test's own reader of compressed .vtp (test_dem_vtk.cpp)
@@ -125,6 +126,8 @@ if(LSGRAIN_HAVE_LIGGGHTS AND TARGET lsgrain_cli AND TARGET lsgrain_liggghts_driv
   add_test(NAME liggghts.triaxial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/liggghts/triaxial.sh $<TARGET_FILE:lsgrain_cli>
            $<TARGET_FILE:lsgrain_liggghts_driver> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/liggghts_triaxial)
   set_tests_properties(liggghts.triaxial PROPERTIES LABELS liggghts TIMEOUT 1800)
+  add_test(NAME liggghts.usage COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/liggghts/usage.sh $<TARGET_FILE:lsgrain_liggghts_driver>)
+  set_tests_properties(liggghts.usage PROPERTIES LABELS liggghts TIMEOUT 120)
   # 500 particles compressed to 100 kPa and sheared to 5 %, both engines, 2 ranks: the same bytes (~15 min).
   add_test(NAME long:liggghts.compression500 COMMAND bash -c
            "${PROJECT_SOURCE_DIR}/scripts/bench_liggghts.sh --particles 500 --strain 0.05 --ranks 2 | tee /dev/stderr | grep -q 'same bytes'")

@@ -40,6 +40,27 @@
 
 namespace {
 
+const char* const kHelp =
+    "lsgrain-liggghts: LIGGGHTS-PUBLIC 3.8 with lsgrain's styles (pair_style lsgrain, fix lsgrain/nve,\n"
+    "fix lsgrain/walls; docs/scale-out.md)\n"
+    "\n"
+    "usage:\n"
+    "  mpirun -np N lsgrain-liggghts triaxial CONFIG --out DIR [--resume]\n"
+    "      lsgrain's triaxial test (docs/triaxial.md) stepped by LIGGGHTS over the N ranks;\n"
+    "      kill -USR1 <mpirun>: checkpoint and stop; --resume goes on\n"
+    "  mpirun -np N lsgrain-liggghts study triaxial CONFIG --out DIR [--resume]\n"
+    "      the paper's study (docs/study_triaxial.md), every level's test on LIGGGHTS\n"
+    "  mpirun -np N lsgrain-liggghts [LIGGGHTS flags] [< in.script]\n"
+    "      the liggghts executable: a LIGGGHTS input script with lsgrain's styles\n"
+    "  lsgrain-liggghts --help      this text\n"
+    "\n"
+    "LIGGGHTS's own flags (its -h lists them with the compiled styles):\n"
+    "  -echo none/screen/log/both (-e)   -in FILE (-i)   -help (-h)   -log none/FILE (-l)\n"
+    "  -nocite (-nc)   -partition SIZES (-p)   -plog BASE (-pl)   -pscreen BASE (-ps)\n"
+    "  -reorder SPECS (-r)   -screen none/FILE (-sc)   -var NAME VALUE (-v)\n"
+    "\n"
+    "LSGRAIN_THREADS: TBB threads per rank for lsgrain's code (default 1).\n";
+
 volatile std::sig_atomic_t gStop = 0;
 void onStop(int) { gStop = 1; }
 
@@ -54,6 +75,10 @@ int runProtocol(int argc, char** argv, int rank)
     else if (study) k = 3;
     for (; k < argc && error.empty(); ++k) {
         const std::string a = argv[k];
+        if (a == "--help" || a == "-h") {
+            if (rank == 0) std::fputs(kHelp, stdout);
+            return 0;
+        }
         if ((a == "--out" || a == "-o") && k + 1 < argc) out = argv[++k];
         else if (a == "--resume") resume = true;
         else if (config.empty() && a[0] != '-') config = a;
@@ -140,6 +165,20 @@ int main(int argc, char** argv)
     const char* env = std::getenv("LSGRAIN_THREADS");
     const int threads = env && std::atoi(env) > 0 ? std::atoi(env) : 1;
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+    if (argc > 1 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "help") == 0)) {
+        std::fputs(kHelp, stdout);
+        return 0;
+    }
+    // LIGGGHTS takes only flags; a word that is none of our subcommands is a mistyped one (LIGGGHTS
+    // itself would answer "Invalid command-line argument" with its source line).
+    if (argc > 1 && argv[1][0] != '-' && std::strcmp(argv[1], "triaxial") != 0 && std::strcmp(argv[1], "study") != 0) {
+        std::fprintf(stderr, "lsgrain-liggghts: error: unknown subcommand '%s' (triaxial, study triaxial; see --help)\n", argv[1]);
+        return 1;
+    }
+    if (argc > 1 && std::strncmp(argv[1], "--", 2) == 0) {
+        std::fprintf(stderr, "lsgrain-liggghts: error: unknown option '%s' (LIGGGHTS's flags take one dash; see --help)\n", argv[1]);
+        return 1;
+    }
     if (argc > 1 && (std::strcmp(argv[1], "triaxial") == 0 || std::strcmp(argv[1], "study") == 0)) {
         MPI_Init(&argc, &argv);
         int rank = 0;

@@ -3,6 +3,7 @@
 #include "lsgrain/error.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 
@@ -17,14 +18,12 @@ std::vector<double> parseNumberList(const std::string& option, const std::string
     while (true) {
         const std::size_t end = std::min(text.find(',', start), text.size());
         const std::string item = text.substr(start, end - start);
-        std::size_t used = 0;
+        // Plain decimal numbers only: from_chars reads no hexadecimal ("0x5"), no leading space
+        // or '+', no "inf"/"nan" spelled out as numbers.
         double v = 0.0;
-        try {
-            v = std::stod(item, &used);
-        } catch (const std::exception&) {
-            used = 0;
-        }
-        if (item.empty() || used != item.size() || !std::isfinite(v))
+        const auto [end_, ec] = std::from_chars(item.data(), item.data() + item.size(), v, std::chars_format::general);
+        const bool whole = ec == std::errc() && end_ == item.data() + item.size();
+        if (item.empty() || !whole || !std::isfinite(v))
             throw Error(option + " '" + text + "': '" + item + "' is not a number (give a comma-separated list such as 2.5,5,10)");
         out.push_back(v);
         if (end == text.size()) break;

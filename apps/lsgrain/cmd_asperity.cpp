@@ -42,8 +42,9 @@ void addAsperityCommand(CLI::App& app)
         checkOutputFile(args->out);
         const LoadedMesh lm = loadMesh(args->input, args->particle.load(), printWarning);
         ApssCurvatures c;
+        ProgressLine progress("asperity", 1);
         try {
-            c = apssCurvatures(lm.mesh, args->apss);
+            c = apssCurvatures(lm.mesh, args->apss, terminalCallbacks(progress));
         } catch (const Error& e) {
             throw Error(args->input + ": " + e.what());
         }

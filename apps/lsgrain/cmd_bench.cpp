@@ -2,9 +2,11 @@
 // dense baseline (Appendix A.2 summed over every voxel of the bounding box, as a dense script
 // would) run in the same invocation.
 #include "commands.h"
+#include "arg_checks.h"
 #include "options.h"
 
 #include "lsgrain/abrasion/abrade_levels.h"
+#include "lsgrain/io/staging_folder.h"
 #include "lsgrain/io/vdb_file.h"
 #include "lsgrain/levelset/diagnostics.h"
 #include "lsgrain/levelset/grid_mass.h"
@@ -97,6 +99,10 @@ void addAbrasionBench(CLI::App& bench)
     ab->add_option("--shape", *shape, "cube (the baselines' rounded cube) or sphere (D = 1 m, dx = 0.02 m)")
         ->check(CLI::IsMember({"cube", "sphere"}))->capture_default_str();
     ab->callback([out, flow, shape] {
+        if (!out->empty()) {  // before the work, not after its report
+            requireExtension(*out, {".vdb"}, "bench abrade writes an OpenVDB file");
+            checkOutputFile(*out);
+        }
         const auto cube = *shape == "cube" ? benchCube(5.0)
                                            : openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(0.5f, openvdb::Vec3f(0.0f), 0.02f, 5.0f);
         AbrasionOptions o;
@@ -153,7 +159,8 @@ void addBenchCommand(CLI::App& app)
     };
     auto args = std::make_shared<Args>();
     cmd->add_option("inputs", args->inputs, "mesh files")->required();
-    cmd->add_option("--bench-threads", args->threads, "threads for the timing (default 1 = one core)")->capture_default_str();
+    cmd->add_option("--bench-threads", args->threads, "threads for the timing (default 1 = one core)")
+        ->check(CLI::Range(1, 1024))->capture_default_str();
     args->particle.add(*cmd);
     addAbrasionBench(*bench);
     addAsperityBench(*bench);

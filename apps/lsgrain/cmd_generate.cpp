@@ -31,6 +31,10 @@ void addGenerateCommand(CLI::App& app)
     cmd->add_option("--format", args->format, "mesh format: stl, obj or ply")->check(CLI::IsMember({"stl", "obj", "ply"}))->capture_default_str();
     cmd->add_option("--prefix", args->prefix, "file name prefix")->capture_default_str();
     cmd->callback([args] {
+        // The prefix names files inside --out: a separator would write elsewhere (../x) or into
+        // a folder that does not exist (a/b).
+        if (args->prefix.find_first_of("/\\") != std::string::npos || args->prefix == "." || args->prefix == "..")
+            throw Error("--prefix '" + args->prefix + "': a file-name prefix, not a path (no '/'; the folder is --out)");
         args->o.dMin = args->dMinMm * 1e-3;
         args->o.dMax = args->dMaxMm * 1e-3;
         const auto particles = generateBallast(args->o);

@@ -33,6 +33,8 @@ void addShapeCommand(CLI::App& app)
         const MeshLoadOptions load = args->particle.load();
         const auto& in = args->inputs;
         // Outputs are checked before any work, so a bad --json does not leave a --csv behind.
+        if (!args->csv.empty()) requireExtension(args->csv, {".csv"}, "--csv writes CSV");
+        if (!args->json.empty()) requireExtension(args->json, {".json"}, "--json writes JSON");
         for (const std::string* out : {&args->csv, &args->json})
             if (!out->empty()) {
                 refuseOverwrite(*out, in);

@@ -31,7 +31,7 @@ void addVdb2MeshCommand(CLI::App& app)
         refuseOverwrite(args->output, {args->input});
         requireExtension(args->output, {".stl", ".obj", ".ply"}, "unknown mesh format");
         checkOutputFile(args->output);
-        const auto grids = readLevelSets(args->input);
+        const auto grids = readLevelSets(args->input, printWarning);
         openvdb::FloatGrid::Ptr grid = grids.front();
         if (args->grid.empty() && grids.size() > 1) {
             std::string names;
@@ -45,11 +45,12 @@ void addVdb2MeshCommand(CLI::App& app)
                 if (g->getName() == args->grid) grid = g;
             if (!grid) throw Error(args->input + ": no level-set grid named '" + args->grid + "'");
         }
-        const double bg = grid->background();
-        if (!(std::abs(args->iso) < bg))
-            throw Error(args->input + ": --iso " + num(args->iso) + " m lies outside grid '" + grid->getName() +
-                        "''s narrow band (|iso| < " + num(bg) + " m)");
-        const Mesh mesh = levelSetToMesh(*grid, args->iso);
+        Mesh mesh;
+        try {
+            mesh = levelSetToMesh(*grid, args->iso);
+        } catch (const Error& e) {
+            throw Error(args->input + ": --iso: " + e.what());
+        }
         if (mesh.empty()) throw Error(args->input + ": grid '" + grid->getName() + "' has an empty surface");
         throwIfInterrupted();
         saveMesh(mesh, args->output, "lsgrain " + grid->getName() + " of " + std::filesystem::path(args->input).filename().string() + ", metres");

@@ -15,7 +15,11 @@ int main(int argc, char** argv)
     CLI::App app{"lsgrain " LSGRAIN_VERSION
                  ": ballast scans to OpenVDB level sets, shape measures, abrasion and LS-DEM"};
     app.require_subcommand(1);
-    app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    app.failure_message([](const CLI::App* a, const CLI::Error& e) {
+        // CLI11 says only "A subcommand is required" when the word given is none of them: name it.
+        const std::vector<std::string> left = a->remaining(true);
+        if (dynamic_cast<const CLI::RequiredError*>(&e) && !left.empty() && !left.front().empty() && left.front()[0] != '-')
+            return "lsgrain: error: unknown subcommand '" + left.front() + "' (see --help)\n";
         return std::string("lsgrain: error: ") + e.what() + " (see --help)\n";
     });
     app.set_version_flag("--version", LSGRAIN_VERSION);

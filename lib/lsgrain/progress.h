@@ -1,6 +1,6 @@
 // One progress and cancel convention for every long library call: FireyFlow::advanceTo,
-// abradeToLevels, studyParticle, abradeFiles, studyFiles, measureFiles, TriaxialRun (set-up and
-// run), analyzeRun and runTriaxialStudy each take a `const Callbacks&` (last, default empty).
+// abradeToLevels, studyParticle, abradeFiles, studyFiles, measureFiles, apssCurvatures, TriaxialRun
+// (set-up and run), analyzeRun and runTriaxialStudy each take a `const Callbacks&` (last, default empty).
 // The library prints nothing. It reports where it stands through callbacks.progress (often, from
 // worker threads too: throttle the display), each finished item (a file, a level) through
 // itemDone, warnings through warn, and polls stop() between steps. A stop ends the call by

@@ -102,6 +102,7 @@ void bindAbrasion(py::module_& m)
         [](const std::vector<std::string>& inputs, const std::string& outDir, const std::vector<double>& levels,
            int resolution, double voxelSize, const std::string& units, const std::string& meshFormat, bool skipBad,
            const py::object& progress) {
+            checkPaths("inputs", inputs), checkPath("out_dir", outDir);
             AbradeFilesOptions o;
             o.abrasion.levelsPct = levels;
             o.particle.resolution = resolution, o.particle.voxelSize = voxelSize;
@@ -172,6 +173,7 @@ void bindStudy(py::module_& m)
         "study_shapes",
         [](const std::vector<std::string>& inputs, const std::string& outDir, const std::vector<double>& levels,
            int resolution, const std::string& units, const std::string& grading, const py::object& progress) {
+            checkPaths("inputs", inputs), checkPath("out_dir", outDir), checkPath("grading", grading);
             StudyFilesOptions o;
             o.study.abrasion.levelsPct = levels;
             o.particle.resolution = resolution;

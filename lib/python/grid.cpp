@@ -91,7 +91,10 @@ LoadedMesh loaded(const std::variant<std::string, Mesh>& source, const std::stri
 {
     MeshLoadOptions load;
     load.units = parseLengthUnit(units);
-    if (auto path = std::get_if<std::string>(&source)) return loadMesh(*path, load, call.warnings());
+    if (auto path = std::get_if<std::string>(&source)) {
+        checkPath("source", *path);
+        return loadMesh(*path, load, call.warnings());
+    }
     LoadedMesh lm;
     lm.source = name.empty() ? "mesh" : name;
     lm.mesh = cleanMesh(std::get<Mesh>(source), lm.source, load.clean, lm.report, call.warnings());
@@ -146,16 +149,21 @@ void bindGrid(py::module_& m)
     m.def(
         "read_vdb",
         [](const std::string& path) {
+            checkPath("path", path);
+            LongCall call;
             std::vector<Grid> out;
-            for (auto& g : readLevelSets(path)) out.push_back({g});
+            for (auto& g : readLevelSets(path, call.warnings())) out.push_back({g});
+            call.check();
             return out;
         },
         py::arg("path"),
         "Every float level-set grid of a .vdb file (checked: corrupt, NaN, inside-out or empty\n"
-        "grids raise lsgrain.Error naming the file).");
+        "grids raise lsgrain.Error naming the file). A band thinner than 5 voxels (other tools write 3)\n"
+        "is widened to 5, with a UserWarning naming the grid.");
     m.def(
         "write_vdb",
         [](const std::string& path, const std::vector<Grid>& grids) {
+            checkPath("path", path);
             if (grids.empty()) throw Error(path + ": no grids to write");
             openvdb::GridPtrVec v;
             for (const auto& g : grids) v.push_back(g.grid);
@@ -205,6 +213,7 @@ void bindGrid(py::module_& m)
         "measure_files",
         [](const std::vector<std::string>& inputs, const std::string& units, int resolution, double voxelSize, double density,
            bool skipBad, const py::object& progress) {
+            checkPaths("inputs", inputs);
             MeasureFilesOptions o;
             o.particle = particleOptions(resolution, voxelSize, 5.0, density, 1.5);
             o.load.units = parseLengthUnit(units);

@@ -20,8 +20,28 @@ namespace {
 using Vertices = py::array_t<double, py::array::c_style | py::array::forcecast>;
 using Triangles = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>;
 
-Mesh meshFromArrays(const Vertices& v, const Triangles& t)
+/// Refuses arrays whose values would be changed by the cast: complex (the imaginary part dropped),
+/// and for indices anything but integers (or floats that hold whole numbers); objects and strings.
+void checkArrayKind(const py::array& a, const char* name, bool indices)
 {
+    const char k = a.dtype().kind();
+    if (k == 'c') throw py::value_error(std::string(name) + ": complex values (give real numbers)");
+    if (k != 'f' && k != 'i' && k != 'u' && k != 'b')
+        throw py::type_error(std::string(name) + ": expected a numeric array, got dtype " + std::string(py::str(a.dtype())));
+    if (indices && k == 'f') {
+        const py::module_ np = py::module_::import("numpy");
+        if (!np.attr("all")(np.attr("equal")(a, np.attr("floor")(a))).cast<bool>()) throw py::value_error(std::string(name) + ": vertex indices must be whole numbers");
+    }
+}
+
+Mesh meshFromArrays(const py::object& vo, const py::object& to)
+{
+    const py::array va = py::module_::import("numpy").attr("asarray")(vo), ta = py::module_::import("numpy").attr("asarray")(to);
+    checkArrayKind(va, "vertices", false);
+    checkArrayKind(ta, "triangles", true);
+    const Vertices v = Vertices::ensure(va);
+    const Triangles t = Triangles::ensure(ta);
+    if (!v || !t) throw py::error_already_set();
     if (v.ndim() != 2 || v.shape(1) != 3) throw Error("vertices: expected an (N, 3) array");
     if (t.ndim() != 2 || t.shape(1) != 3) throw Error("triangles: expected an (M, 3) array");
     Mesh mesh;
@@ -105,6 +125,7 @@ void bindMesh(py::module_& m)
     m.def(
         "load_mesh",
         [](const std::string& path, const std::string& units, double strayShellFraction) {
+            checkPath("path", path);
             MeshLoadOptions o;
             o.units = parseLengthUnit(units);
             o.clean.strayShellFraction = strayShellFraction;
@@ -136,21 +157,21 @@ void bindMesh(py::module_& m)
 
     m.def(
         "apss_curvatures",
-        [](const Mesh& mesh, double filterScale, double sphericalParameter) {
+        [](const Mesh& mesh, double filterScale, double sphericalParameter, const py::object& progress) {
             ApssOptions o;
             o.filterScale = filterScale, o.sphericalParameter = sphericalParameter;
             validate(o);
-            ApssCurvatures c;
-            {
-                py::gil_scoped_release release;
-                c = apssCurvatures(mesh, o);
-            }
+            LongCall call;
+            const Callbacks cb = call.callbacks(progress);
+            const ApssCurvatures c = call.run<ApssCurvatures>([&] { return apssCurvatures(mesh, o, cb); });
             return py::make_tuple(py::array_t<double>(py::ssize_t(c.k1.size()), c.k1.data()),
                                   py::array_t<double>(py::ssize_t(c.k2.size()), c.k2.data()));
         },
-        py::arg("mesh"), py::arg("filter_scale") = 10.0, py::arg("spherical_parameter") = 1.0,
+        py::arg("mesh"), py::arg("filter_scale") = 10.0, py::arg("spherical_parameter") = 1.0, py::arg("progress") = py::none(),
         "Principal curvatures k1 >= k2 (1/m) of every vertex by APSS (MeshLab's parameters;\n"
         "positive where convex). Returns two float64 arrays (copies); NaN where undefined.\n"
+        "progress(p: Progress): p.done of p.total 'vertices'. Releases the GIL; Ctrl-C raises\n"
+        "KeyboardInterrupt.\n"
         "Mean curvature as MeshLab shows it: k1 + k2 (2/R on a sphere of radius R).");
 
     py::class_<ShapeRecord>(m, "ShapeRecord", "What lsgrain measures on one particle (a row of `lsgrain shape`).")

@@ -2,7 +2,7 @@
 // progress reach Python, and the one grid type the bindings pass around.
 //
 // Long calls (advance_to, abrade_to_levels, study_particle, abrade_files, study_shapes,
-// measure_files, triaxial, study_triaxial, analyze) run on a worker thread with the GIL released.
+// measure_files, apss_curvatures, triaxial, study_triaxial, analyze) run on a worker thread with the GIL released.
 // The calling thread wakes every 50 ms, takes the GIL and runs Python's signal handlers: Ctrl-C
 // (KeyboardInterrupt) or an exception from a progress callback asks the work to stop through the
 // library's stop flag (lsgrain/progress.h), and is raised once the work has ended (it leaves no
@@ -23,7 +23,9 @@
 #include <future>
 #include <memory>
 #include <optional>
+#include <string>
 #include <thread>
+#include <vector>
 
 namespace lsgrain::python {
 
@@ -126,6 +128,17 @@ private:
     std::chrono::steady_clock::time_point last_{};  // the last progress call, and its item and stage (under the GIL)
     std::string lastWhere_;
 };
+
+/// Raises ValueError naming the argument when a path holds a NUL byte: C++ would read the shorter
+/// path before it (Python's own open() refuses such a path the same way).
+inline void checkPath(const char* arg, const std::string& path)
+{
+    if (path.find('\0') != std::string::npos) throw py::value_error(std::string(arg) + ": path holds a NUL byte");
+}
+inline void checkPaths(const char* arg, const std::vector<std::string>& paths)
+{
+    for (const auto& p : paths) checkPath(arg, p);
+}
 
 /// A shape record's fields as a dict, units in the keys (module.cpp).
 py::dict recordDict(const lsgrain::ShapeRecord& r);

@@ -27,6 +27,7 @@ namespace {
 // timeseries.csv as {column: float64 array} (every column is numeric).
 py::dict readTimeseries(const std::string& runDir)
 {
+    checkPath("run_dir", runDir);
     const std::string path = runDir + "/timeseries.csv";
     std::ifstream in(path);
     if (!in) throw Error(path + ": cannot read");
@@ -110,7 +111,12 @@ std::string tomlText(const py::dict& d)
 TriaxialConfig configOf(const py::object& config)
 {
     if (py::isinstance<py::dict>(config)) return readTriaxialConfigText(tomlText(config.cast<py::dict>()), "<config dict>");
-    return readTriaxialConfig(config.cast<std::string>());
+    if (!py::isinstance<py::str>(config) && !py::hasattr(config, "__fspath__"))
+        throw py::type_error("triaxial: config must be a TOML path (str or os.PathLike) or a dict of tables, not " +
+                             std::string(py::str(config.get_type().attr("__name__"))));
+    const std::string path = py::str(py::module_::import("os").attr("fspath")(config));
+    checkPath("config", path);
+    return readTriaxialConfig(path);
 }
 
 }  // namespace
@@ -144,6 +150,7 @@ void bindTriaxial(py::module_& m)
         "triaxial",
         [](const py::object& config, const std::string& outDir, bool resume,
            const py::object& progress) {
+            checkPath("out_dir", outDir);
             const TriaxialConfig c = configOf(config);
             if (!resume && std::filesystem::exists(outDir + "/checkpoint.bin"))
                 throw Error(outDir + ": holds a run already (use resume=True, or another folder)");
@@ -169,6 +176,7 @@ void bindTriaxial(py::module_& m)
         "study_triaxial",
         [](const std::string& config, const std::string& outDir, bool resume,
            const py::object& progress) {
+            checkPath("config", config), checkPath("out_dir", outDir);
             const TriaxialStudyConfig c = readTriaxialStudyConfig(config);
             LongCall call;
             const Callbacks cb = call.callbacks(progress);
@@ -193,6 +201,7 @@ void bindTriaxial(py::module_& m)
     m.def(
         "analyze",
         [](const std::string& runDir, const std::string& out, bool vtk, const py::object& progress) {
+            checkPath("run_dir", runDir), checkPath("out", out);
             AnalyzeOptions o;
             o.out = out, o.vtk = vtk;
             LongCall call;

@@ -51,7 +51,7 @@ head -c 2000 "$work/good.vdb" > "$work/truncated.vdb"
 expect_error "vdb2mesh truncated" "truncated.vdb: corrupt or truncated VDB file" vdb2mesh "$work/truncated.vdb" -o "$work/out/x.stl"
 expect_error "vdb2mesh grid" "no level-set grid named 'nope'" vdb2mesh "$work/good.vdb" --grid nope -o "$work/out/x.stl"
 expect_error "vdb2mesh format" "unknown mesh format" vdb2mesh "$work/good.vdb" -o "$work/out/x.xyz"
-expect_error "vdb2mesh iso" "good.vdb: --iso 1 m lies outside grid .*narrow band" vdb2mesh "$work/good.vdb" --iso 1 -o "$work/out/x.stl"
+expect_error "vdb2mesh iso" "good.vdb: --iso: grid .*iso-value 1 m lies outside its narrow band" vdb2mesh "$work/good.vdb" --iso 1 -o "$work/out/x.stl"
 
 # Inside-out input: same numbers as the original, with a warning.
 "$py" - "$good" "$work/flipped.stl" <<'PY'
@@ -98,7 +98,7 @@ expect_error "triaxial no shapes"    "nolib.toml: shapes.files: the shape librar
 expect_error "triaxial empty folder" "emptydir.toml: shapes.files: .*holds no mesh"     triaxial "$T/emptydir.toml" --out "$work/out/run"
 expect_error "triaxial broken vdb"   "broken.vdb"                                       triaxial "$T/broken.toml" --out "$work/out/run"
 expect_error "triaxial syntax"       "syntax.toml:[0-9]+: "                             triaxial "$T/syntax.toml" --out "$work/out/run"
-expect_error "triaxial missing"      "nowhere.toml: cannot read"                        triaxial "$T/nowhere.toml" --out "$work/out/run"
+expect_error "triaxial missing"      "nowhere.toml: no such file"                       triaxial "$T/nowhere.toml" --out "$work/out/run"
 printf "$lib" > "$T/good.toml"
 expect_error "triaxial resume"       "no checkpoint to resume from"                     triaxial "$T/good.toml" --out "$work/out/run" --resume
 
@@ -174,7 +174,67 @@ PY
   expect_error "vdb2mesh NaN"     "nan.vdb: grid .*non-finite"          vdb2mesh "$work/nan.vdb" -o "$work/out/x.stl"
   expect_error "vdb2mesh flipped" "flipped.vdb: grid .*inside-out"      vdb2mesh "$work/flipped.vdb" -o "$work/out/x.stl"
   expect_error "vdb2mesh 1 km"    "km.vdb: grid .*voxel size 1000 m"    vdb2mesh "$work/km.vdb" -o "$work/out/x.stl"
+  # OpenVDB's own sphere with its default band (3 voxels), as Houdini or Blender write one: widened.
+  /usr/bin/python3 -c "import pyopenvdb as vdb, sys; g = vdb.createLevelSetSphere(radius=0.02, voxelSize=0.0016, halfWidth=3.0); g.name = 'ball'; vdb.write(sys.argv[1], grids=[g])" "$work/ovdb_sphere.vdb"
+  "$bin" abrade "$work/ovdb_sphere.vdb" --out "$work/out/ovdb" --levels 5 >"$work/stdout" 2>"$work/stderr"; rc=$?
+  if [ $rc -eq 0 ] && [ "$(grep -c "grid 'ball': narrow band of 3 voxels widened to 5" "$work/stderr")" -eq 1 ] && [ -f "$work/out/ovdb/ovdb_sphere.vdb" ]; then
+    ok "abrade pyopenvdb's createLevelSetSphere (half-width 3): one warning, written"
+  else bad "abrade pyopenvdb sphere: rc=$rc $(cat "$work/stderr")"; fi
+  rm -rf "$work/out"/* "$work/out"/.[!.]*
 else echo "skip: pyopenvdb absent, VDB content checks not run through a second writer"; fi
+
+# Inputs that are not regular files are refused before anything opens them: a FIFO would block
+# open() deaf to Ctrl-C (run under timeout: a regression fails instead of hanging the suite).
+mkfifo "$work/pipe.stl" "$work/pipe.vdb" "$work/pipe.toml"
+mkdir -p "$work/folder.vdb"
+# expect_error_in SECONDS NAME PATTERN ARGS...: expect_error with the command under timeout.
+expect_error_in() {
+  local t=$1 name=$2 pattern=$3; shift 3
+  timeout -s KILL "$t" "$bin" "$@" >"$work/stdout" 2>"$work/stderr"; local rc=$?
+  if [ $rc -eq 137 ]; then bad "$name: still running after $t s (killed)"; return; fi
+  if [ $rc -eq 0 ]; then bad "$name: exit 0"; return; fi
+  if [ "$(grep -vc '^lsgrain: warning' "$work/stderr")" -ne 1 ]; then bad "$name: $(cat "$work/stderr")"; return; fi
+  if ! grep -qE -- "$pattern" "$work/stderr"; then bad "$name: message '$(cat "$work/stderr")' lacks /$pattern/"; return; fi
+  if [ -n "$(ls -A "$work/out")" ]; then bad "$name: left files: $(ls -A "$work/out")"; rm -rf "$work/out"/* "$work/out"/.[!.]*; return; fi
+  ok "$name ($(head -c 150 "$work/stderr"))"
+}
+expect_error_in 20 "shape FIFO"      "pipe.stl: is a FIFO"  shape "$work/pipe.stl" --csv "$work/out/x.csv"
+expect_error_in 20 "mesh2vdb FIFO"   "pipe.stl: is a FIFO"  mesh2vdb "$work/pipe.stl" -o "$work/out/x.vdb"
+expect_error_in 20 "abrade FIFO"     "pipe.stl: is a FIFO"  abrade "$work/pipe.stl" --out "$work/out"
+expect_error_in 20 "abrade FIFO .vdb" "pipe.vdb: is a FIFO" abrade "$work/pipe.vdb" --out "$work/out"
+expect_error_in 20 "triaxial FIFO config" "pipe.toml: is a FIFO" triaxial "$work/pipe.toml" --out "$work/out/run"
+expect_error_in 20 "vdb2mesh FIFO"   "pipe.vdb: is a FIFO"  vdb2mesh "$work/pipe.vdb" -o "$work/out/x.stl"
+expect_error_in 20 "vdb2mesh folder .vdb" "folder.vdb: is a folder" vdb2mesh "$work/folder.vdb" -o "$work/out/x.stl"
+expect_error_in 20 "vdb2mesh /dev/urandom" "/dev/urandom: is a device" vdb2mesh /dev/urandom -o "$work/out/x.stl"
+expect_error_in 20 "shape /dev/urandom" "/dev/urandom: is a device" shape /dev/urandom --csv "$work/out/x.csv"
+printf '# only comments\n# no vertices\n' > "$work/comments.obj"
+expect_error "shape OBJ of comments" "comments.obj: file holds no faces" shape "$work/comments.obj" --csv "$work/out/x.csv"
+
+# A level set with OpenVDB's default band (3 voxels) is widened for the flow, with one warning.
+"$bin" mesh2vdb "$good" --half-width 3 -o "$work/thin.vdb" 2>/dev/null || bad "mesh2vdb --half-width 3"
+"$bin" abrade "$work/thin.vdb" --out "$work/out/thin" --levels 5 >"$work/stdout" 2>"$work/stderr"; rc=$?
+if [ $rc -eq 0 ] && [ "$(grep -c 'widened to 5 voxels' "$work/stderr")" -eq 1 ] && [ "$(grep -c 'warning' "$work/stderr")" -eq 1 ] \
+   && [ -f "$work/out/thin/thin.vdb" ]; then ok "abrade a 3-voxel band: one warning, written"
+else bad "abrade a 3-voxel band: rc=$rc $(cat "$work/stderr")"; fi
+rm -rf "$work/out"/* "$work/out"/.[!.]*
+
+# generate: the prefix names files inside --out; sizes are particle sizes.
+expect_error "generate --prefix ../x" "--prefix '../x': a file-name prefix, not a path" generate --out "$work/out/g" --count 1 --prefix ../x
+expect_error "generate --prefix a/b"  "--prefix 'a/b': a file-name prefix, not a path"  generate --out "$work/out/g" --count 1 --prefix a/b
+expect_error "generate --d-max 1e12"  "not particle sizes"                              generate --out "$work/out/g" --count 1 --d-max 1e12
+# Number lists are plain decimals.
+expect_error "abrade levels 0x5"      "'0x5' is not a number"    abrade "$good" --out "$work/out" --levels 0x5
+# Output names say the format written.
+expect_error "shape --json x.csv"     "x.csv: --json writes JSON" shape "$good" --json "$work/out/x.csv"
+expect_error "shape --csv x.json"     "x.json: --csv writes CSV"  shape "$good" --csv "$work/out/x.json"
+# An unknown subcommand is named.
+expect_error "unknown subcommand"     "frob"                     frob
+for n in -1 0 100000; do
+  expect_error "bench shape --bench-threads $n" "bench-threads" bench shape "$good" --bench-threads $n
+done
+# bench abrade checks its --out before the work (nothing printed to stdout first).
+expect_error "bench abrade --out FILE/x.vdb" "afile/x.vdb: folder .* does not exist" bench abrade --out "$work/afile/x.vdb"
+[ -s "$work/stdout" ] && bad "bench abrade printed before failing: $(head -c 200 "$work/stdout")" || ok "bench abrade: nothing printed before the error"
 
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -365,3 +365,143 @@ def test_a_triaxial_config_as_a_dict_runs_as_its_toml(tmp_path):
     with pytest.raises(lsgrain.Error, match="nest one level deep"):
         lsgrain.triaxial(config, str(tmp_path / "bad"))
     assert not (tmp_path / "bad").exists()
+
+
+def run_isolated(code, timeout=60):
+    """`code` in a fresh interpreter (the same module): a call that hangs fails after `timeout`
+    seconds (the child is killed) instead of blocking the suite."""
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=timeout)
+    assert r.returncode == 0, r.stdout + r.stderr
+    return r.stdout
+
+
+def test_a_fifo_given_as_a_file_is_refused_before_it_is_opened(tmp_path):
+    for name in ("pipe.stl", "pipe.vdb", "pipe.toml"):
+        os.mkfifo(tmp_path / name)
+    out = run_isolated(f"""
+import lsgrain
+d = {str(tmp_path)!r}
+calls = [("load_mesh", lambda: lsgrain.load_mesh(d + "/pipe.stl")),
+         ("make_particle", lambda: lsgrain.make_particle(d + "/pipe.stl")),
+         ("read_vdb", lambda: lsgrain.read_vdb(d + "/pipe.vdb")),
+         ("triaxial", lambda: lsgrain.triaxial(d + "/pipe.toml", d + "/run"))]
+for name, call in calls:
+    try:
+        call()
+        print(name, "returned")
+    except lsgrain.Error as e:
+        print(name, e)
+""", timeout=60)
+    lines = out.splitlines()
+    assert len(lines) == 4, out
+    assert all("is a FIFO (named pipe), not a regular file" in l for l in lines), out
+
+
+def test_apss_on_coincident_points_raises_instead_of_looping():
+    out = run_isolated("""
+import numpy as np, lsgrain
+m = lsgrain.Mesh(np.tile([0.1, 0.2, 0.3], (20, 1)), np.arange(18).reshape(6, 3))
+try:
+    lsgrain.apss_curvatures(m)
+    print("returned")
+except lsgrain.Error as e:
+    print(e)
+""", timeout=60)
+    assert "20 vertices lie at one point" in out, out
+
+
+def test_ctrl_c_stops_apss_curvatures():
+    m = icosphere(6, 0.04)  # 40962 vertices: seconds of work on 2 cores
+    sent = []
+
+    def interrupt(p):
+        if not sent:
+            sent.append(time.time())
+            _thread.interrupt_main()
+
+    with pytest.raises(KeyboardInterrupt):
+        lsgrain.apss_curvatures(m, progress=interrupt)
+    assert sent and time.time() - sent[0] < 2  # stopped at the next block, not run to the end
+
+
+def test_firey_flow_refuses_steps_and_targets_that_make_no_sense():
+    f = lsgrain.FireyFlow(lsgrain.make_particle(ASSET, resolution=20))
+    for dt in (-1.0, float("nan"), 0.0):
+        with pytest.raises(lsgrain.Error, match="must be positive"):
+            f.step(dt)
+    assert f.time_s == 0 and f.steps == 0 and f.mass_loss == pytest.approx(0, abs=1e-12)
+    f.advance_to(0.02)
+    with pytest.raises(lsgrain.Error, match="below the flow's present"):
+        f.advance_to(0.01)
+    with pytest.raises(lsgrain.Error, match="tolerance"):
+        f.advance_to(0.05, float("nan"))
+    assert f.mass_loss == pytest.approx(0.02, abs=1e-4)
+
+
+def test_to_mesh_refuses_an_iso_value_outside_the_band():
+    g = lsgrain.make_particle(ASSET, resolution=20)
+    for iso in (float("nan"), 1e6, -2 * g.background_m):
+        with pytest.raises(lsgrain.Error, match="outside its narrow band"):
+            g.to_mesh(iso_m=iso)
+    assert g.to_mesh(iso_m=0.5 * g.background_m).triangles.shape[0] > 0
+
+
+def test_paths_with_a_nul_byte_are_refused(tmp_path):
+    # Cut at the NUL, each would read (or write) the shorter, existing path.
+    for call, arg in [(lambda p: lsgrain.load_mesh(p), "path"), (lambda p: lsgrain.measure_mesh_file(p), "source"),
+                      (lambda p: lsgrain.make_particle(p), "source"),
+                      (lambda p: lsgrain.abrade_files([p], str(tmp_path / "out")), "inputs"),
+                      (lambda p: lsgrain.measure_files([p]), "inputs")]:
+        with pytest.raises(ValueError, match=arg + ": path holds a NUL byte"):
+            call(ASSET + "\0.txt")
+    g = lsgrain.make_particle(ASSET, resolution=20)
+    lsgrain.write_vdb(str(tmp_path / "g.vdb"), [g])
+    with pytest.raises(ValueError, match="path: path holds a NUL byte"):
+        lsgrain.read_vdb(str(tmp_path / "g.vdb") + "\0x")
+    with pytest.raises(ValueError, match="path: path holds a NUL byte"):
+        lsgrain.write_vdb(str(tmp_path / "h.vdb") + "\0x", [g])
+    with pytest.raises(ValueError, match="out_dir: path holds a NUL byte"):
+        lsgrain.abrade_files([ASSET], str(tmp_path / "out") + "\0x")
+    assert not (tmp_path / "h.vdb").exists() and not (tmp_path / "out").exists()
+
+
+def test_complex_and_non_numeric_arrays_are_refused():
+    v = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], float)
+    t = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    with pytest.raises(ValueError, match="vertices: complex"):
+        lsgrain.Mesh(v + 1j, t)
+    with pytest.raises(ValueError, match="triangles: complex"):
+        lsgrain.Mesh(v, t + 0j)
+    with pytest.raises(ValueError, match="whole numbers"):
+        lsgrain.Mesh(v, t + 0.5)
+    with pytest.raises(TypeError, match="vertices: expected a numeric array"):
+        lsgrain.Mesh(v.astype(str), t)
+    # Lists and whole-valued float indices are still arrays of numbers.
+    assert lsgrain.Mesh(v.tolist(), t.astype(float)).triangles.tolist() == t.tolist()
+
+
+def test_triaxial_config_of_the_wrong_type_names_the_argument(tmp_path):
+    with pytest.raises(TypeError, match="config must be a TOML path .* not NoneType"):
+        lsgrain.triaxial(None, str(tmp_path / "run"))
+    with pytest.raises(TypeError, match="not int"):
+        lsgrain.triaxial(3, str(tmp_path / "run"))
+    # A pathlib.Path is a path.
+    with pytest.raises(lsgrain.Error, match="nowhere.toml: no such file"):
+        lsgrain.triaxial(tmp_path / "nowhere.toml", str(tmp_path / "run"))
+
+
+def test_read_vdb_widens_a_three_voxel_band_with_a_warning(tmp_path):
+    thin = lsgrain.make_particle(ASSET, resolution=20, half_width_voxels=3)
+    lsgrain.write_vdb(str(tmp_path / "thin.vdb"), [thin])
+    with warnings.catch_warnings(record=True) as w:
+        warnings.simplefilter("always")
+        g, = lsgrain.read_vdb(str(tmp_path / "thin.vdb"))
+    assert [str(x.message) for x in w if "widened" in str(x.message)] == [
+        str(tmp_path / "thin.vdb") + ": grid 'ballast_000': narrow band of 3 voxels widened to 5 voxels each side "
+        "(the band the abrasion flow needs)"]
+    assert g.background_m == pytest.approx(5 * g.voxel_size_m, rel=1e-6)
+    # The surface and the mass do not move: the old band is kept (mass integral within 2.5 voxels).
+    assert lsgrain.measure(g).volume_m3 == pytest.approx(lsgrain.measure(thin).volume_m3, rel=1e-9)
+    lsgrain.FireyFlow(g).advance_to(0.02)  # the flow accepts it (the 3-voxel grid it refuses)
+    with pytest.raises(lsgrain.Error, match="narrow band too thin"):
+        lsgrain.FireyFlow(thin)

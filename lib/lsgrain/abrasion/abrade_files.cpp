@@ -44,7 +44,7 @@ void checkBatch(const std::vector<std::string>& in, const std::string& outDir, c
 
 openvdb::FloatGrid::Ptr loadParticle(const std::string& path, const AbradeFilesOptions& o, const WarningSink& warn)
 {
-    if (fs::path(path).extension() == ".vdb") return readLevelSets(path).front();
+    if (fs::path(path).extension() == ".vdb") return readLevelSets(path, warn).front();
     const LoadedMesh mesh = loadMesh(path, o.load, warn);
     if (o.particle.voxelSize > 0.0) {
         const double n = equivalentDiameter(mesh.report.volume) / o.particle.voxelSize;

@@ -184,7 +184,8 @@ FireyFlow::FireyFlow(const openvdb::FloatGrid& initial, const FireyOptions& opti
     m_->grid = initial.deepCopy();
     m_->dx = initial.voxelSize()[0];
     if (m_->grid->background() < options.cutoffVoxels * m_->dx * 0.999)
-        throw Error("grid '" + initial.getName() + "': narrow band too thin for the flow (half-width must reach the speed cutoff)");
+        throw Error("grid '" + initial.getName() + "': narrow band too thin for the flow (half-width " + num(initial.background() / m_->dx) +
+                    " voxels must reach the speed cutoff, " + num(options.cutoffVoxels) + ": widen it with widenBand, levelset/widen_band.h)");
     m_->weight = MassWeight(m_->dx, options.epsilonVoxels, true);
     m_->bandWeight = MassWeightTable(options.epsilonVoxels, true);
     m_->rebuild();
@@ -197,6 +198,7 @@ FireyFlow::~FireyFlow() = default;
 double FireyFlow::step(double maxDt)
 {
     Impl& m = *m_;
+    if (!(maxDt > 0.0)) throw Error("step: the largest time step must be positive, s (got " + num(maxDt) + ")");
     const double dt = std::min(maxDt, m.stableDt());
     m.commit(dt);
     return dt;
@@ -205,7 +207,11 @@ double FireyFlow::step(double maxDt)
 void FireyFlow::advanceTo(double fraction, double tolerance, const Callbacks& cb)
 {
     Impl& m = *m_;
-    if (!(fraction > 0.0 && fraction < 1.0)) throw Error("mass-loss target must lie in (0, 1)");
+    if (!(fraction > 0.0 && fraction < 1.0)) throw Error("mass-loss target " + num(fraction) + " must lie in (0, 1)");
+    if (!(tolerance > 0.0 && tolerance < 0.1)) throw Error("mass-loss tolerance " + num(tolerance) + " must lie in (0, 0.1)");
+    if (fraction < massLoss() - tolerance)
+        throw Error("mass-loss target " + num(100.0 * fraction) + " % is below the flow's present " + num(100.0 * massLoss()) +
+                    " % (the flow only removes material)");
     double rate = 0.0;  // d(loss)/dt of the last step, to see the target coming
     while (massLoss() < fraction - tolerance) {
         if (cb.stopping()) throw Interrupted("interrupted during the abrasion at " + num(100.0 * massLoss()) + " % mass loss");

@@ -44,10 +44,10 @@ public:
     FireyFlow(const FireyFlow&) = delete;
     FireyFlow& operator=(const FireyFlow&) = delete;
 
-    /// One explicit step of at most maxDt seconds; returns the dt taken.
+    /// One explicit step of at most maxDt seconds (> 0; NaN refused); returns the dt taken.
     double step(double maxDt = std::numeric_limits<double>::infinity());
-    /// Advance until the mass loss reaches `fraction` (0..1) within `tolerance` (absolute), by
-    /// shortening the last step. Every step reports progress ("abrasion", done of total in
+    /// Advance until the mass loss reaches `fraction` (0..1) within `tolerance` (absolute, in
+    /// (0, 0.1)), by shortening the last step; a target below the present mass loss is refused. Every step reports progress ("abrasion", done of total in
     /// "% mass loss") and polls callbacks.stop: a stop throws Interrupted, the flow stays at its
     /// last whole step.
     void advanceTo(double fraction, double tolerance = 1e-4, const Callbacks& callbacks = {});

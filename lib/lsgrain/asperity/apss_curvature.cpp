@@ -5,7 +5,9 @@
 #include "lsgrain/error.h"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -46,7 +48,14 @@ public:
         double meanEdge = 0;
         for (const auto& t : mesh.triangles) meanEdge += (p_[t[0]] - p_[t[1]]).norm();
         meanEdge /= double(std::max<std::size_t>(mesh.triangles.size(), 1));
-        const PointGrid knn(p_, 2 * meanEdge);
+        Eigen::AlignedBox3d box;
+        for (const Vec& q : p_) box.extend(q);
+        const double diagonal = box.diagonal().norm();
+        if (!(diagonal > 0)) throw Error("mesh: all " + std::to_string(p_.size()) + " vertices lie at one point (APSS needs a surface)");
+        // The k-nearest search's cell: twice the mean edge, or a share of the extent where the
+        // edges are degenerate (a cell of 0 would never grow).
+        const double cell = meanEdge > 1e-9 * diagonal ? 2 * meanEdge : diagonal / std::cbrt(double(p_.size()));
+        const PointGrid knn(p_, cell);
         r_.resize(p_.size());
         tbb::parallel_for(std::size_t(0), p_.size(), [&](std::size_t i) {
             r_[i] = 0.5 * std::sqrt(knn.kthSquaredDistance(p_[i], o_.radiusNeighbours));
@@ -55,6 +64,9 @@ public:
         meanR_ = 0;
         for (double r : r_) rMax_ = std::max(rMax_, r), meanR_ += r;
         meanR_ /= double(std::max<std::size_t>(r_.size(), 1));
+        if (!(rMax_ > 0))
+            throw Error("mesh: every vertex has " + std::to_string(o_.radiusNeighbours - 1) +
+                        " others at the same point (no vertex radius for APSS: weld the mesh)");
         h2_.resize(r_.size());
         for (std::size_t i = 0; i < r_.size(); ++i) h2_[i] = std::pow(o_.filterScale * r_[i], 2);
         grid_ = std::make_unique<PointGrid>(p_, 0.5 * o_.filterScale * rMax_);  // half the reach: fewer far candidates
@@ -253,7 +265,7 @@ double ApssCurvatures::value(std::size_t v, CurvatureKind kind) const
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-ApssCurvatures apssCurvatures(const Mesh& mesh, const ApssOptions& options)
+ApssCurvatures apssCurvatures(const Mesh& mesh, const ApssOptions& options, const Callbacks& cb)
 {
     validate(options);
     if (mesh.vertices.size() < std::size_t(options.radiusNeighbours)) throw Error("mesh has " + std::to_string(mesh.vertices.size()) + " vertices, APSS needs at least " + std::to_string(options.radiusNeighbours));
@@ -263,7 +275,15 @@ ApssCurvatures apssCurvatures(const Mesh& mesh, const ApssOptions& options)
     const double nan = std::numeric_limits<double>::quiet_NaN();
     out.k1.assign(mesh.vertices.size(), nan);
     out.k2.assign(mesh.vertices.size(), nan);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.vertices.size()), [&](const auto& r) {
+    // Blocks of 256 vertices: the stop flag is polled, and progress reported, once a block.
+    const std::size_t n = mesh.vertices.size(), block = 256;
+    std::atomic<bool> stopped{false};
+    std::atomic<std::size_t> done{0};
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, block), [&](const auto& r) {
+        if (stopped.load() || cb.stopping()) {
+            stopped = true;
+            return;
+        }
         std::vector<Apss::Sample> cand;
         for (std::size_t v = r.begin(); v != r.end(); ++v) {
             const Vec& x = mesh.vertices[v];
@@ -275,7 +295,10 @@ ApssCurvatures apssCurvatures(const Mesh& mesh, const ApssOptions& options)
                 out.k2[v] = k2;
             }
         }
+        const std::size_t k = done += r.size();
+        cb.report(Progress{"curvature", "", double(k), double(n), "vertices", -1, ""});
     });
+    if (stopped) throw Interrupted("interrupted during the APSS curvatures");
     return out;
 }
 

@@ -15,6 +15,7 @@
 // Positive where convex (normals outward). Units: 1/m; r_a = 1/curvature in m (signed).
 #pragma once
 #include "lsgrain/mesh/mesh.h"
+#include "lsgrain/progress.h"
 
 #include <string>
 #include <vector>
@@ -43,8 +44,12 @@ struct ApssCurvatures {
     double value(std::size_t v, CurvatureKind kind) const;
 };
 
-/// APSS curvatures of every vertex of `mesh` (TBB over vertices; deterministic).
-ApssCurvatures apssCurvatures(const Mesh& mesh, const ApssOptions& options = {});
+/// APSS curvatures of every vertex of `mesh` (TBB over vertices; deterministic). Throws
+/// lsgrain::Error for fewer vertices than radiusNeighbours, or vertices without spread (all at
+/// one point, or each among radiusNeighbours coincident ones: no radius to fit with). Reports
+/// progress ("curvature", vertices) and polls callbacks.stop between blocks of vertices: a stop
+/// throws Interrupted.
+ApssCurvatures apssCurvatures(const Mesh& mesh, const ApssOptions& options = {}, const Callbacks& callbacks = {});
 
 /// Fraction of the vertices with a defined curvature whose mean curvature (k1 + k2) is negative.
 double concaveFraction(const ApssCurvatures& c);

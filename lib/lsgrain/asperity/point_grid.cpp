@@ -1,5 +1,8 @@
 #include "lsgrain/asperity/point_grid.h"
 
+#include "lsgrain/error.h"
+
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -8,6 +11,10 @@ namespace lsgrain {
 
 PointGrid::PointGrid(const std::vector<Eigen::Vector3d>& points, double cell) : points_(points), cell_(cell)
 {
+    if (!(cell > 0 && std::isfinite(cell))) throw Error("point grid: cell size " + num(cell) + " m must be positive and finite");
+    Eigen::AlignedBox3d box;
+    for (const auto& p : points) box.extend(p);
+    extent_ = points.empty() ? 0.0 : box.diagonal().norm();
     std::vector<std::int64_t> keys(points.size());
     for (std::size_t n = 0; n < points.size(); ++n) {
         const Eigen::Vector3i c = cellOf(points[n].array());
@@ -31,10 +38,15 @@ Eigen::Vector3i PointGrid::cellOf(const Eigen::Array3d& x) const
 
 double PointGrid::kthSquaredDistance(const Eigen::Vector3d& x, int k) const
 {
+    if (points_.empty()) return 0.0;
     std::vector<double> d2;
     for (double r = cell_;; r *= 2) {
         d2.clear();
-        forEachWithin(x, r, [&](int, double d) { d2.push_back(d); });
+        if (r > 2.0 * (extent_ + cell_) + (x - points_.front()).norm()) {  // the ball holds every point: take them all
+            for (const auto& p : points_) d2.push_back((p - x).squaredNorm());
+        } else {
+            forEachWithin(x, r, [&](int, double d) { d2.push_back(d); });
+        }
         if (int(d2.size()) >= k || int(d2.size()) == int(points_.size())) {
             if (d2.empty()) return 0.0;
             const int m = std::min<int>(k, int(d2.size())) - 1;

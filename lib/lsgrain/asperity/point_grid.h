@@ -10,7 +10,7 @@ namespace lsgrain {
 
 class PointGrid {
 public:
-    /// `points` must outlive the grid; `cell` > 0, m.
+    /// `points` must outlive the grid; `cell` > 0, m (lsgrain::Error otherwise).
     PointGrid(const std::vector<Eigen::Vector3d>& points, double cell);
 
     /// Calls f(index, squaredDistance) for every point with |p - x| < radius.
@@ -32,7 +32,8 @@ public:
                 }
     }
 
-    /// Squared distance from x to its k-th nearest point (the point itself counts when x is one).
+    /// Squared distance from x to its k-th nearest point (the point itself counts when x is one);
+    /// the search ball doubles from one cell until it holds k points or every point (bounded).
     double kthSquaredDistance(const Eigen::Vector3d& x, int k) const;
 
 private:
@@ -43,6 +44,7 @@ private:
     }
     const std::vector<Eigen::Vector3d>& points_;
     double cell_;
+    double extent_ = 0;  // diagonal of the points' bounding box, m
     std::vector<int> order_;  // point indices sorted by cell
     std::unordered_map<std::int64_t, std::pair<std::uint32_t, std::uint32_t>> cells_;  // key -> [begin, end)
 };

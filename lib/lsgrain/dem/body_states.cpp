@@ -1,6 +1,7 @@
 #include "lsgrain/dem/body_states.h"
 
 #include "lsgrain/error.h"
+#include "lsgrain/io/input_file.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -12,6 +13,7 @@ namespace lsgrain {
 
 std::vector<Body> readBodyStates(const std::string& path)
 {
+    checkInputFile(path);
     std::ifstream in(path);
     if (!in) throw Error(path + ": cannot read");
     std::string line;

@@ -1,6 +1,7 @@
 #include "lsgrain/generate/ballast_generator.h"
 
 #include "lsgrain/error.h"
+#include "lsgrain/mesh/load_mesh.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -255,6 +256,9 @@ std::vector<BallastParticle> generateBallast(const BallastOptions& o)
     if (o.count < 0) throw Error("generateBallast: count must be >= 0");
     if (!(o.dMin > 0) || !(o.dMax >= o.dMin) || !std::isfinite(o.dMax))
         throw Error("generateBallast: need 0 < dMin <= dMax");
+    if (!(o.dMin >= kMinParticleDiameter && o.dMax <= kMaxParticleDiameter))
+        throw Error("generateBallast: diameters " + num(o.dMin) + " to " + num(o.dMax) + " m are not particle sizes (" +
+                    num(kMinParticleDiameter) + " to " + num(kMaxParticleDiameter) + " m)");
     if (o.planes < 0) throw Error("generateBallast: planes must be >= 0");
     if (o.subdivisions < 0 || o.subdivisions > 6)
         throw Error("generateBallast: subdivisions must be in 0..6");

@@ -5,7 +5,8 @@
 // Output: `count` BallastParticle, each a Mesh in metres (closed, welded, outward wound, volume
 // centroid at the origin, ellipsoid axes along x, y, z: longest along x, shortest along z) and its
 // volume-equivalent diameter deq = (6V/pi)^(1/3), m, where V = signedVolume(mesh).
-// Throws lsgrain::Error on invalid options (count < 0, dMin <= 0, dMax < dMin, planes < 0,
+// Throws lsgrain::Error on invalid options (count < 0, dMin <= 0, dMax < dMin, diameters outside
+// the particle sizes loadMesh accepts (kMinParticleDiameter..kMaxParticleDiameter), planes < 0,
 // subdivisions outside 0..6, roughness outside 0..0.1).
 //
 // Method, per particle:

@@ -3,7 +3,10 @@
 #include "lsgrain/error.h"
 #include "lsgrain/io/atomic_file.h"
 #include "lsgrain/io/check_vdb_file.h"
+#include "lsgrain/io/input_file.h"
 #include "lsgrain/levelset/check_level_set.h"
+#include "lsgrain/levelset/widen_band.h"
+#include "lsgrain/particle_options.h"
 #include "lsgrain/version.h"
 
 #include <filesystem>
@@ -26,10 +29,10 @@ void writeVdb(const std::string& path, const openvdb::GridPtrVec& grids)
     out.commit();
 }
 
-std::vector<openvdb::FloatGrid::Ptr> readLevelSets(const std::string& path)
+std::vector<openvdb::FloatGrid::Ptr> readLevelSets(const std::string& path, const WarningSink& warnings)
 {
     openvdb::initialize();
-    if (!std::filesystem::is_regular_file(path)) throw Error(path + ": no such file");
+    checkInputFile(path);
     // Our walk first (OpenVDB 10.0's reader trusts sizes in the file), then OpenVDB reads only the
     // float grids the walk checked.
     const std::vector<VdbGridEntry> entries = checkVdbFile(path);
@@ -47,7 +50,16 @@ std::vector<openvdb::FloatGrid::Ptr> readLevelSets(const std::string& path)
         throw Error(path + ": cannot read VDB: " + e.what());
     }
     if (out.empty()) throw Error(path + ": holds no float level-set grid");
-    for (const auto& g : out) checkLevelSet(*g, path + ": grid '" + g->getName() + "'");
+    const double band = ParticleOptions{}.halfWidthVoxels;
+    for (auto& g : out) {
+        const std::string context = path + ": grid '" + g->getName() + "'";
+        checkLevelSet(*g, context);
+        const double w = bandHalfWidthVoxels(*g);
+        if (w >= 0.999 * band) continue;
+        g = widenBand(*g, band);
+        warn(warnings, context + ": narrow band of " + num(w) + " voxels widened to " + num(band) +
+                           " voxels each side (the band the abrasion flow needs)");
+    }
     return out;
 }
 

@@ -1,11 +1,19 @@
 #include "lsgrain/levelset/to_mesh.h"
 
+#include "lsgrain/error.h"
+
+#include <cmath>
 #include <openvdb/tools/VolumeToMesh.h>
 
 namespace lsgrain {
 
 Mesh levelSetToMesh(const openvdb::FloatGrid& grid, double isovalue, double adaptivity)
 {
+    const double bg = grid.background();
+    if (!(std::abs(isovalue) < bg))
+        throw Error("grid '" + grid.getName() + "': iso-value " + num(isovalue) + " m lies outside its narrow band (|iso| < " + num(bg) + " m)");
+    if (!(adaptivity >= 0.0 && adaptivity <= 1.0))
+        throw Error("grid '" + grid.getName() + "': mesh adaptivity " + num(adaptivity) + " is outside [0, 1]");
     std::vector<openvdb::Vec3s> points;
     std::vector<openvdb::Vec3I> tris;
     std::vector<openvdb::Vec4I> quads;

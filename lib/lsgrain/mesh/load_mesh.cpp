@@ -1,5 +1,6 @@
 #include "lsgrain/mesh/load_mesh.h"
 
+#include "lsgrain/io/input_file.h"
 #include "lsgrain/mesh/read_off.h"
 #include "lsgrain/mesh/read_ply.h"
 
@@ -66,7 +67,7 @@ double equivalentDiameter(double volume) { return std::cbrt(6.0 * volume / M_PI)
 
 Mesh readMeshFile(const std::string& path, double scale)
 {
-    if (std::filesystem::is_directory(path)) throw Error(path + ": is a folder, not a mesh file");
+    checkInputFile(path);
     {
         std::ifstream probe(path, std::ios::binary | std::ios::ate);
         if (!probe) throw Error(path + ": cannot open file");
@@ -88,8 +89,12 @@ Mesh readMeshFile(const std::string& path, double scale)
     // repair are ours (assimp's JoinIdenticalVertices keeps STL corners apart because their
     // per-face normals differ).
     const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure | aiProcess_Triangulate);
-    if (!scene || !scene->mRootNode)
-        throw Error(path + ": cannot read mesh: " + firstLine(importer.GetErrorString()));
+    if (!scene || !scene->mRootNode) {
+        const std::string why = firstLine(importer.GetErrorString());
+        // The validator's words for a file that parsed to no mesh at all (an OBJ of comments).
+        if (why.find("mNumMeshes is 0") != std::string::npos) throw Error(path + ": file holds no faces");
+        throw Error(path + ": cannot read mesh: " + why);
+    }
     collect(path, scene, scene->mRootNode, aiMatrix4x4(), scale, out);
     if (out.triangles.empty()) throw Error(path + ": file holds no triangles");
     return out;
@@ -104,7 +109,7 @@ LoadedMesh loadMesh(const std::string& path, const MeshLoadOptions& options, con
     const double d = equivalentDiameter(lm.report.volume);
     std::ostringstream size;
     size << d << " m";
-    if (!(d >= 1e-6 && d <= 1e3))
+    if (!(d >= kMinParticleDiameter && d <= kMaxParticleDiameter))
         throw Error(path + ": equivalent diameter " + size.str() + " is not a particle size; check --units");
     if (d > 2.0 && options.units != LengthUnit::mm)
         warn(warnings, path + ": particle is " + size.str() + " across: are the coordinates in mm (--units mm)?");

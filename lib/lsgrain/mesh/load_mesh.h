@@ -12,6 +12,10 @@
 
 namespace lsgrain {
 
+/// Equivalent diameters a particle may have, m (1 um .. 1 km): outside, a size is an error.
+constexpr double kMinParticleDiameter = 1e-6;
+constexpr double kMaxParticleDiameter = 1e3;
+
 struct MeshLoadOptions {
     LengthUnit units = LengthUnit::m;
     CleanOptions clean;

@@ -1,6 +1,7 @@
 #include "lsgrain/study/grading.h"
 
 #include "lsgrain/error.h"
+#include "lsgrain/io/input_file.h"
 
 #include <cmath>
 #include <fstream>
@@ -10,6 +11,7 @@ namespace lsgrain {
 
 std::vector<GradingLimit> readGrading(const std::string& path)
 {
+    checkInputFile(path);
     std::ifstream in(path);
     if (!in) throw Error(path + ": cannot read grading file");
     std::string line;

@@ -29,7 +29,7 @@ ParticleStudy studyParticle(const openvdb::FloatGrid& fresh, const StudyOptions&
         s.shape = measureLevelSet(*lv.grid, options.density);
         s.shape.name = out.name;
         s.surface = levelSetToMesh(*lv.grid);
-        const ApssCurvatures c = apssCurvatures(s.surface, options.apss);
+        const ApssCurvatures c = apssCurvatures(s.surface, options.apss, cb);
         s.concaveFraction = concaveFraction(c);
         s.curvature.resize(s.surface.vertices.size());
         std::vector<double> ra;

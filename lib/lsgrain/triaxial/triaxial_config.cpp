@@ -1,6 +1,7 @@
 #include "lsgrain/triaxial/triaxial_config.h"
 
 #include "lsgrain/error.h"
+#include "lsgrain/io/input_file.h"
 
 #include <algorithm>
 #include <cctype>
@@ -67,6 +68,7 @@ TriaxialConfig readConfig(const std::string& path, const std::vector<std::string
     std::error_code ec;
     // toml++ reads a folder as an empty table ("shapes.files ... required"): name it (issue 19).
     if (std::filesystem::is_directory(path, ec)) throw Error(path + ": is a directory, not a TOML config");
+    checkInputFile(path);
     toml::table root;
     try {
         root = toml::parse_file(path);
