@@ -411,17 +411,21 @@ except lsgrain.Error as e:
 
 
 def test_ctrl_c_stops_apss_curvatures():
-    m = icosphere(6, 0.04)  # 40962 vertices: seconds of work on 2 cores
-    sent = []
-
-    def interrupt(p):
-        if not sent:
-            sent.append(time.time())
-            _thread.interrupt_main()
-
+    m = icosphere(6, 0.04)  # 40962 vertices
+    t0 = time.time()
+    lsgrain.apss_curvatures(m)
+    full = time.time() - t0
+    # Ctrl-C as the terminal sends it (the main thread's SIGINT flag), a tenth into the work.
+    timer = threading.Timer(0.1 * full, _thread.interrupt_main)
+    t0 = time.time()
+    timer.start()
     with pytest.raises(KeyboardInterrupt):
-        lsgrain.apss_curvatures(m, progress=interrupt)
-    assert sent and time.time() - sent[0] < 2  # stopped at the next block, not run to the end
+        lsgrain.apss_curvatures(m)
+    stopped = time.time() - t0
+    timer.join()
+    print("APSS %.2f s in full, stopped after %.2f s" % (full, stopped))
+    # Stopped at the next block of 256 vertices (and the 50 ms poll), not run to the end.
+    assert stopped < 0.5 * full
 
 
 def test_firey_flow_refuses_steps_and_targets_that_make_no_sense():
