@@ -42,7 +42,8 @@ double PointGrid::kthSquaredDistance(const Eigen::Vector3d& x, int k) const
     std::vector<double> d2;
     for (double r = cell_;; r *= 2) {
         d2.clear();
-        if (r > 2.0 * (extent_ + cell_) + (x - points_.front()).norm()) {  // the ball holds every point: take them all
+        // Once the ball spans more cells than there are points (or holds them all), visit every point.
+        if (r > extent_ + (x - points_.front()).norm() || std::pow(2.0 * r / cell_ + 1.0, 3) > double(points_.size())) {
             for (const auto& p : points_) d2.push_back((p - x).squaredNorm());
         } else {
             forEachWithin(x, r, [&](int, double d) { d2.push_back(d); });
