@@ -91,6 +91,8 @@ add_library(lsgrain
   lsgrain/bench/abrasion_bench.cpp
   lsgrain/bench/asperity_bench.cpp
   lsgrain/bench/wall_compression.cpp
+  lsgrain/io/input_file.cpp
+  lsgrain/levelset/widen_band.cpp
 )
 add_library(lsgrain::lsgrain ALIAS lsgrain)
 target_include_directories(lsgrain PUBLIC

@@ -3,6 +3,7 @@
 // would) run in the same invocation (bench/shape_bench.h); bench abrade (bench/abrasion_bench.h);
 // bench compare.
 #include "commands.h"
+#include "arg_checks.h"
 #include "options.h"
 
 #include "lsgrain/bench/abrasion_bench.h"
@@ -36,6 +37,10 @@ void addAbrasionBench(CLI::App& bench)
     ab->add_option("--shape", *shape, "cube (the baselines' rounded cube) or sphere (D = 1 m, dx = 0.02 m)")
         ->check(CLI::IsMember({"cube", "sphere"}))->capture_default_str();
     ab->callback([out, flow, shape] {
+        if (!out->empty()) {  // before the work, not after its report
+            requireExtension(*out, {".vdb"}, "bench abrade writes an OpenVDB file");
+            checkOutputFile(*out);
+        }
         const auto cube = *shape == "cube" ? roundedCubeLevelSet(5.0)
                                            : openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(0.5f, openvdb::Vec3f(0.0f), 0.02f, 5.0f);
         AbrasionOptions o;
@@ -87,7 +92,8 @@ void addBenchCommand(CLI::App& app)
     };
     auto args = std::make_shared<Args>();
     cmd->add_option("inputs", args->inputs, "mesh files")->required();
-    cmd->add_option("--bench-threads", args->threads, "threads for the timing (default 1 = one core)")->capture_default_str();
+    cmd->add_option("--bench-threads", args->threads, "threads for the timing (default 1 = one core)")
+        ->check(CLI::Range(1, 1024))->capture_default_str();
     args->particle.add(*cmd);
     addAbrasionBench(*bench);
     addAsperityBench(*bench);
