@@ -77,6 +77,15 @@ add_library(lsgrain
   lsgrain/micro/micro_measures.cpp
   lsgrain/micro/analyze_run.cpp
   lsgrain/micro/force_chains.cpp
+  lsgrain/clumps/interior_distance.cpp
+  lsgrain/clumps/sphere_candidates.cpp
+  lsgrain/clumps/clump_coverage.cpp
+  lsgrain/clumps/sphere_clump.cpp
+  lsgrain/clumps/clump_level_set.cpp
+  lsgrain/clumps/clump_fidelity.cpp
+  lsgrain/clumps/clump_frame.cpp
+  lsgrain/clumps/clump_formats.cpp
+  lsgrain/clumps/export_clumps.cpp
 )
 add_library(lsgrain::lsgrain ALIAS lsgrain)
 target_include_directories(lsgrain PUBLIC

@@ -34,6 +34,7 @@ add_executable(lsgrain_tests
   test_reliability.cpp
   test_check_vdb_file.cpp
   test_triaxial_study.cpp
+  test_clumps.cpp
   dem_support.cpp
 )
 find_package(ZLIB REQUIRED)  # the test's own reader of compressed .vtp (test_dem_vtk.cpp)
@@ -65,6 +66,13 @@ add_test(NAME cli.study_triaxial_plots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/
 set_tests_properties(cli.errors cli.vdb_readers cli.meshlab_apss cli.study cli.study_triaxial_plots PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 add_test(NAME cli.errors_triaxial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors_triaxial.sh $<TARGET_FILE:lsgrain_cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_errors_triaxial)
 set_tests_properties(cli.errors_triaxial PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
+# lsgrain export clumps: errors and determinism; LIGGGHTS and YADE open the clumps (skipped where absent).
+foreach(mode errors liggghts yade)
+  add_test(NAME cli.export_clumps_${mode} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/export_clumps.sh ${mode} $<TARGET_FILE:lsgrain_cli>
+           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_export_clumps_${mode})
+  set_tests_properties(cli.export_clumps_${mode} PROPERTIES LABELS cli SKIP_RETURN_CODE 77
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endforeach()
 # Headless Blender imports an abraded particle's .vdb and meshes A30.0 (docs/dcc.md); skipped without blender.
 add_test(NAME cli.blender_vdb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/blender_vdb.sh $<TARGET_FILE:lsgrain_cli>
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_blender_vdb)

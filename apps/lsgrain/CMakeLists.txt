@@ -16,6 +16,7 @@ add_executable(lsgrain_cli
   cmd_study_triaxial.cpp
   cmd_triaxial.cpp
   cmd_analyze.cpp
+  cmd_export.cpp
 )
 set_target_properties(lsgrain_cli PROPERTIES OUTPUT_NAME lsgrain)
 target_link_libraries(lsgrain_cli PRIVATE lsgrain::lsgrain CLI11::CLI11)

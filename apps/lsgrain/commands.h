@@ -17,5 +17,6 @@ void addAsperityBench(CLI::App& bench);  ///< bench asperity (cmd_bench_asperity
 void addDemBench(CLI::App& bench);       ///< bench dem (cmd_bench_dem.cpp)
 void addTriaxialCommand(CLI::App& app);
 void addAnalyzeCommand(CLI::App& app);
+void addExportCommand(CLI::App& app);  ///< export clumps (cmd_export.cpp)
 
 }  // namespace lsgrain::cli

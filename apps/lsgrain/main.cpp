@@ -36,6 +36,7 @@ int main(int argc, char** argv)
     lsgrain::cli::addAbradeCommand(app);
     lsgrain::cli::addAsperityCommand(app);
     lsgrain::cli::addStudyCommand(app);
+    lsgrain::cli::addExportCommand(app);
     lsgrain::cli::installInterruptHandler();
     try {
         app.parse(argc, argv);
