@@ -68,13 +68,34 @@ Clump sphereClump(const openvdb::FloatGrid& grid, const ClumpOptions& o)
         const double R = cand[n].r + o.epsilonVoxels + 1.01;  // a ball of radius r + the weight's reach bounds the gain
         heap.push({4.0 / 3.0 * M_PI * R * R * R, int(n), -1});
     }
-    constexpr std::size_t kBatch = 32;  // fixed: the thread count does not change the choice
+    constexpr std::size_t kBatch = 8;  // fixed: the thread count does not change the choice
+    const double reach = o.epsilonVoxels + 1.01;
+    std::vector<SphereCandidate> placed;
+    // A gain evaluated at step t is still exact when no sphere placed since came within both reaches.
+    const auto unchanged = [&](const Entry& e) {
+        if (e.stamp < 0) return false;
+        const SphereCandidate& c = cand[std::size_t(e.index)];
+        for (std::size_t t = std::size_t(e.stamp); t < placed.size(); ++t) {
+            const double dx = c.i - placed[t].i, dy = c.j - placed[t].j, dz = c.k - placed[t].k, lim = c.r + placed[t].r + 2 * reach;
+            if (dx * dx + dy * dy + dz * dz < lim * lim) return false;
+        }
+        return true;
+    };
     Clump clump;
     for (int step = 0;; ++step) {
         if (int(clump.spheres.size()) >= o.maxSpheres) { clump.stopRule = "max-spheres"; break; }
         while (!heap.empty() && heap.top().stamp != step) {
             std::vector<Entry> batch;
-            while (!heap.empty() && heap.top().stamp != step && batch.size() < kBatch) { batch.push_back(heap.top()); heap.pop(); }
+            while (!heap.empty() && heap.top().stamp != step && batch.size() < kBatch) {
+                Entry e = heap.top();
+                heap.pop();
+                if (unchanged(e)) {
+                    e.stamp = step;
+                    heap.push(e);
+                    break;
+                }
+                batch.push_back(e);
+            }
             tbb::parallel_for(std::size_t(0), batch.size(), [&](std::size_t b) { batch[b].gain = cover.gain(cand[std::size_t(batch[b].index)]); });
             for (Entry& e : batch) {
                 e.stamp = step;
@@ -85,6 +106,7 @@ Clump sphereClump(const openvdb::FloatGrid& grid, const ClumpOptions& o)
         const SphereCandidate& s = cand[std::size_t(heap.top().index)];
         heap.pop();
         cover.add(s);
+        placed.push_back(s);
         const openvdb::Vec3d c = grid.indexToWorld(openvdb::Vec3d(distance.origin[0] + s.i, distance.origin[1] + s.j, distance.origin[2] + s.k));
         clump.spheres.push_back({Eigen::Vector3d(c[0], c[1], c[2]), double(s.r) * h});
         if (o.volumeError > 0 && std::abs(cover.volume() / grain.volume - 1.0) <= o.volumeError) { clump.stopRule = "volume-error"; break; }
