@@ -58,7 +58,7 @@ fi
 
 "$bin" export clumps "$grain" --volume-error 0.05 --max-spheres 40 --out "$work/c" 2>"$work/export.log" || { echo "FAIL export: $(cat "$work/export.log")"; exit 1; }
 n=$(($(wc -l <"$work/c/ballast_000_spheres.csv") - 1))
-mass=$(grep -o ' mass [0-9.e+-]*' "$work/c/ballast_000_liggghts.in" | awk '{print $2}')
+mass=$(grep -o ' mass [0-9][0-9.e+-]*' "$work/c/ballast_000_liggghts.in" | awk '{print $2}')
 
 if [ "$mode" = liggghts ]; then
   lig=$(command -v liggghts || command -v lmp_auto || command -v lmp_serial) || { echo "SKIP: no liggghts (Debian: apt-get install liggghts)"; exit 77; }
