@@ -38,7 +38,7 @@ if [ "$mode" = errors ]; then
   "$bin" mesh2vdb "$grain" -o "$work/grain.vdb" 2>/dev/null
   if /usr/bin/python3 -c "import pyopenvdb" 2>/dev/null; then
     /usr/bin/python3 -c "import pyopenvdb as v, sys; g = v.FloatGrid(); g.gridClass = v.GridClass.FOG_VOLUME; g.getAccessor().setValueOn((0,0,0), 1.0); v.write(sys.argv[1], grids=[g])" "$work/fog.vdb"
-    expect_error "fog volume"      "fog.vdb: .*level set"                    export clumps "$work/fog.vdb" "${o[@]}"
+    expect_error "fog volume"      "fog.vdb: .*level.set"                    export clumps "$work/fog.vdb" "${o[@]}"
   else echo "skip: pyopenvdb absent, the fog-volume .vdb is checked in the unit tests only"; fi
   expect_error "missing input"     "nowhere.stl"                             export clumps "$work/nowhere.stl" "${o[@]}"
   # Same bytes whatever the thread count (two grains: the batch runs them side by side); the .vdb
