@@ -35,6 +35,10 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(assimp REQUIRED)
 
 include(GNUInstallDirs)
+# Installed programs find liblsgrain beside them wherever the prefix is (a user prefix on a
+# cluster, no LD_LIBRARY_PATH): a relative RPATH from the program's folder to the library folder.
+file(RELATIVE_PATH LSGRAIN_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set(LSGRAIN_BIN_RPATH "\$ORIGIN/${LSGRAIN_BIN_TO_LIB}")
 add_subdirectory(lib)
 if(LSGRAIN_BUILD_PYTHON)
   add_subdirectory(lib/python)

@@ -134,6 +134,7 @@ if(LSGRAIN_WITH_LIGGGHTS AND LSGRAIN_LIGGGHTS_INCLUDE AND LSGRAIN_LIGGGHTS_LIBRA
   add_library(lsgrain::liggghts ALIAS lsgrain_liggghts)
   target_link_libraries(lsgrain_liggghts PUBLIC lsgrain MPI::MPI_CXX ${LSGRAIN_LIGGGHTS_LIBRARY})
   target_compile_options(lsgrain_liggghts PRIVATE -Wall -Wextra -Wno-unused-parameter -iquote ${LSGRAIN_LIGGGHTS_INCLUDE})
+  set_target_properties(lsgrain_liggghts PROPERTIES INSTALL_RPATH "\$ORIGIN")  # liblsgrain beside it
   install(TARGETS lsgrain_liggghts LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})  # not in the export: it needs MPI
   message(STATUS "lsgrain: LIGGGHTS found (${LSGRAIN_LIGGGHTS_LIBRARY}): building lsgrain_liggghts and lsgrain-liggghts")
 else()

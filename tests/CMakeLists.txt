@@ -35,6 +35,7 @@ add_executable(lsgrain_tests
   test_check_vdb_file.cpp
   test_triaxial_study.cpp
   dem_support.cpp
+  test_write_failures.cpp
 )
 find_package(ZLIB REQUIRED)  # the test's own reader of compressed .vtp (test_dem_vtk.cpp)
 target_link_libraries(lsgrain_tests PRIVATE lsgrain::lsgrain Catch2::Catch2 ZLIB::ZLIB)
@@ -65,6 +66,16 @@ add_test(NAME cli.study_triaxial_plots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/
 set_tests_properties(cli.errors cli.vdb_readers cli.meshlab_apss cli.study cli.study_triaxial_plots PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 add_test(NAME cli.errors_triaxial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors_triaxial.sh $<TARGET_FILE:lsgrain_cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_errors_triaxial)
 set_tests_properties(cli.errors_triaxial PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
+# A full disk (a small tmpfs: root, or unshare -rm; skipped where neither works): every writer of
+# the CLI and the Python module fails with one line, and leaves no partial file and the old one.
+if(TARGET lsgrain_python)
+  set(LSGRAIN_DISK_FULL_PYTHON ${LSGRAIN_PYTHON_EXECUTABLE} $<TARGET_FILE_DIR:lsgrain_python>)
+else()
+  set(LSGRAIN_DISK_FULL_PYTHON - -)
+endif()
+add_test(NAME cli.disk_full COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/disk_full.sh $<TARGET_FILE:lsgrain_cli>
+         ${LSGRAIN_DISK_FULL_PYTHON} ${CMAKE_CURRENT_BINARY_DIR}/cli_disk_full)
+set_tests_properties(cli.disk_full PROPERTIES LABELS cli SKIP_RETURN_CODE 77 TIMEOUT 300)
 # Headless Blender imports an abraded particle's .vdb and meshes A30.0 (docs/dcc.md); skipped without blender.
 add_test(NAME cli.blender_vdb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/blender_vdb.sh $<TARGET_FILE:lsgrain_cli>
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_blender_vdb)
@@ -76,9 +87,18 @@ set_tests_properties(long:reference.sphere_control_yade PROPERTIES LABELS long S
 endif()
 
 # find_package(lsgrain) from a user's project: install to a scratch prefix, build a consumer.
+# Then the installed lsgrain, lsgrain-liggghts and `import lsgrain` run from the prefix with no
+# LD_LIBRARY_PATH (relative RPATHs).
+set(LSGRAIN_CONSUMER_ARGS)
+if(TARGET lsgrain_python)
+  list(APPEND LSGRAIN_CONSUMER_ARGS -DPYTHON=${LSGRAIN_PYTHON_EXECUTABLE} -DPYTHON_DIR=${LSGRAIN_PYTHON_INSTALL_DIR})
+endif()
+if(TARGET lsgrain_liggghts_driver)
+  list(APPEND LSGRAIN_CONSUMER_ARGS -DLIGGGHTS=ON)
+endif()
 add_test(NAME install.consumer COMMAND ${CMAKE_COMMAND}
   -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
-  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_test -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_test ${LSGRAIN_CONSUMER_ARGS} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 set_tests_properties(install.consumer PROPERTIES LABELS install)
 
 if(LSGRAIN_BUILD_FUZZERS)

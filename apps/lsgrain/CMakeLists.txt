@@ -17,7 +17,7 @@ add_executable(lsgrain_cli
   cmd_triaxial.cpp
   cmd_analyze.cpp
 )
-set_target_properties(lsgrain_cli PROPERTIES OUTPUT_NAME lsgrain)
+set_target_properties(lsgrain_cli PROPERTIES OUTPUT_NAME lsgrain INSTALL_RPATH "${LSGRAIN_BIN_RPATH}")
 target_link_libraries(lsgrain_cli PRIVATE lsgrain::lsgrain CLI11::CLI11)
 target_compile_options(lsgrain_cli PRIVATE -Wall -Wextra)
 install(TARGETS lsgrain_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

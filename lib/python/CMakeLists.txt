@@ -23,4 +23,12 @@ set_target_properties(lsgrain_python PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOU
 
 set(LSGRAIN_PYTHON_INSTALL_DIR "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
     CACHE STRING "Where `lsgrain` is installed, relative to the prefix")
+# The installed module finds liblsgrain in the prefix's library folder (a relative RPATH).
+if(IS_ABSOLUTE "${LSGRAIN_PYTHON_INSTALL_DIR}")
+  set(LSGRAIN_PYTHON_FULL_DIR "${LSGRAIN_PYTHON_INSTALL_DIR}")
+else()
+  set(LSGRAIN_PYTHON_FULL_DIR "${CMAKE_INSTALL_PREFIX}/${LSGRAIN_PYTHON_INSTALL_DIR}")
+endif()
+file(RELATIVE_PATH LSGRAIN_PYTHON_TO_LIB ${LSGRAIN_PYTHON_FULL_DIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set_target_properties(lsgrain_python PROPERTIES INSTALL_RPATH "\$ORIGIN/${LSGRAIN_PYTHON_TO_LIB}")
 install(TARGETS lsgrain_python LIBRARY DESTINATION ${LSGRAIN_PYTHON_INSTALL_DIR})

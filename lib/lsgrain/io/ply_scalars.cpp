@@ -67,7 +67,7 @@ void writePlyWithScalars(const std::string& path, const Mesh& mesh,
             put(std::uint8_t(3));
             for (int k = 0; k < 3; ++k) put(std::int32_t(t[k]));
         }
-        if (!out) throw Error(path + ": write failed");
+        file.close(out);
     }
     file.commit();
 }

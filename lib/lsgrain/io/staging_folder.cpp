@@ -1,6 +1,7 @@
 #include "lsgrain/io/staging_folder.h"
 
 #include "lsgrain/error.h"
+#include "lsgrain/io/atomic_file.h"
 
 #include <atomic>
 #include <filesystem>
@@ -90,6 +91,7 @@ void StagingFolder::commit()
     std::error_code ec;
     fs::remove_all(path_, ec);
     committed_ = true;
+    syncFolder(dir_);  // the renames reach the disk (each file was synced when written)
 }
 
 }  // namespace lsgrain

@@ -1,4 +1,5 @@
-// writeTextFile: write a whole text file atomically (temporary + rename); throws lsgrain::Error.
+// writeTextFile: write a whole file atomically (temporary, checked, fsync, rename); throws
+// lsgrain::Error naming the path (a full disk included) and leaves any previous file as it was.
 #pragma once
 #include <string>
 

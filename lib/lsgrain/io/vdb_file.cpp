@@ -7,22 +7,40 @@
 #include "lsgrain/version.h"
 
 #include <filesystem>
+#include <sstream>
 
 namespace lsgrain {
+
+namespace {
+
+/// The bytes openvdb::io::File::write puts in a file (a seekable archive: grid offsets filled in),
+/// made in memory, so that we write them with checked I/O (io::File ignores write errors).
+class VdbBytes : public openvdb::io::Archive {
+public:
+    std::string of(const openvdb::GridPtrVec& grids, const openvdb::MetaMap& meta) const
+    {
+        std::ostringstream os(std::ios_base::out | std::ios_base::binary);
+        Archive::write(os, grids, /*seekable=*/true, meta);
+        if (!os) OPENVDB_THROW(openvdb::IoError, "cannot serialise the grids");
+        return os.str();
+    }
+};
+
+}  // namespace
 
 void writeVdb(const std::string& path, const openvdb::GridPtrVec& grids)
 {
     openvdb::initialize();
-    AtomicFile out(path);
+    std::string bytes;
     try {
-        openvdb::io::File file(out.tempPath());
         openvdb::MetaMap meta;
         meta.insertMeta("creator", openvdb::StringMetadata(std::string("lsgrain ") + LSGRAIN_VERSION));
-        file.write(grids, meta);
-        file.close();
+        bytes = VdbBytes().of(grids, meta);
     } catch (const openvdb::Exception& e) {
         throw Error(path + ": cannot write VDB: " + e.what());
     }
+    AtomicFile out(path);
+    out.write(bytes);
     out.commit();
 }
 

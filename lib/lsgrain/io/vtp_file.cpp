@@ -127,7 +127,7 @@ void VtpFile::write(const std::string& path) const
                     f.write(a.bytes.data(), std::streamsize(a.bytes.size()));
                 }
         f << "\n </AppendedData>\n</VTKFile>\n";
-        if (!f) throw Error(path + ": cannot write");
+        out.close(f);
     }
     out.commit();
 }
@@ -144,7 +144,7 @@ void writePvd(const std::string& path, const std::vector<std::pair<double, std::
             f << "  <DataSet timestep=\"" << buf << "\" part=\"0\" file=\"" << file << "\"/>\n";
         }
         f << " </Collection>\n</VTKFile>\n";
-        if (!f) throw Error(path + ": cannot write");
+        out.close(f);
     }
     out.commit();
 }

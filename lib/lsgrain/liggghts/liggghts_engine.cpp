@@ -6,6 +6,7 @@
 #include "lsgrain/liggghts/styles.h"
 
 #include "lsgrain/error.h"
+#include "lsgrain/io/text_file.h"
 #include "lsgrain/io/vdb_file.h"
 
 #include "atom.h"
@@ -161,14 +162,13 @@ void LiggghtsEngine::start(const Simulation& sim, const std::string& dir)
     const std::string abs = std::filesystem::absolute(dir).lexically_normal().string();
     std::filesystem::create_directories(abs + "/liggghts");
     {  // the shape library, as pair_style lsgrain reads it
-        std::ofstream lib(abs + "/liggghts/shapes.txt");
-        lib << "# the shapes of " << abs << ", as loaded by lsgrain (level sets in m); line t is atom type t\n";
+        std::string lib = "# the shapes of " + abs + ", as loaded by lsgrain (level sets in m); line t is atom type t\n";
         for (std::size_t k = 0; k < sim.shapes().size(); ++k) {
             const std::string name = "shape_" + std::to_string(k) + ".vdb";
             writeVdb(abs + "/liggghts/" + name, {sim.shape(int(k)).grid().deepCopy()});
-            lib << name << "\n";
+            lib += name + "\n";
         }
-        if (!lib) throw Error(abs + "/liggghts/shapes.txt: cannot write");
+        writeTextFile(abs + "/liggghts/shapes.txt", lib);
     }
     Message m;
     m.op = kStart;

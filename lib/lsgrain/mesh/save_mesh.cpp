@@ -8,7 +8,7 @@
 #include <assimp/scene.h>
 #include <cctype>
 #include <filesystem>
-#include <fstream>
+#include <string>
 
 namespace lsgrain {
 
@@ -47,17 +47,19 @@ void saveMesh(const Mesh& mesh, const std::string& path, const std::string& desc
         for (int c = 0; c < 3; ++c) face.mIndices[c] = static_cast<unsigned>(mesh.triangles[f][c]);
     }
 
-    AtomicFile out(path);
+    // In memory, then written with checked I/O: assimp's own file writer ignores write errors.
     Assimp::Exporter exporter;
-    if (exporter.Export(&scene, format, out.tempPath()) != AI_SUCCESS)
-        throw Error(path + ": cannot write mesh: " + exporter.GetErrorString());
+    const aiExportDataBlob* blob = exporter.ExportToBlob(&scene, format);
+    if (!blob || !blob->data) throw Error(path + ": cannot write mesh: " + exporter.GetErrorString());
+    std::string bytes(static_cast<const char*>(blob->data), blob->size);
     if (ext == ".stl") {  // assimp's binary STL header says "AssimpScene" whatever the node name
         std::string header = scene.mRootNode->mName.C_Str();
         header.resize(80, ' ');
-        std::fstream f(out.tempPath(), std::ios::in | std::ios::out | std::ios::binary);
-        f.write(header.data(), 80);
-        if (!f) throw Error(path + ": cannot write mesh header");
+        if (bytes.size() < 84) throw Error(path + ": cannot write mesh: assimp made no binary STL");
+        bytes.replace(0, 80, header);
     }
+    AtomicFile out(path);
+    out.write(bytes);
     out.commit();
 }
 

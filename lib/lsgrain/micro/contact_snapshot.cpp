@@ -53,7 +53,7 @@ void writeContactSnapshot(const ContactSnapshot& s, const std::string& path)
             for (const Eigen::Vector3d* v : {&c.point, &c.normal, &c.fn, &c.ft, &c.branch, &c.ra, &c.rb})
                 f.write(reinterpret_cast<const char*>(v->data()), 3 * sizeof(double));
         }
-        if (!f) throw Error(path + ": cannot write");
+        out.close(f);
     }
     out.commit();
 }
@@ -74,8 +74,7 @@ void writeContactSnapshotCsv(const ContactSnapshot& s, const std::string& path)
                 std::fprintf(f, ",%.9g,%.9g,%.9g", v->x(), v->y(), v->z());
             std::fputc('\n', f);
         }
-        const bool ok = !std::ferror(f);
-        if (std::fclose(f) != 0 || !ok) throw Error(path + ": cannot write");
+        out.close(f);
     }
     out.commit();
 }

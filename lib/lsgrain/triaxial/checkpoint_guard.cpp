@@ -2,6 +2,7 @@
 
 #include "lsgrain/error.h"
 #include "lsgrain/io/atomic_file.h"
+#include "lsgrain/io/text_file.h"
 #include "lsgrain/micro/micro_measures.h"
 
 #include <algorithm>
@@ -163,8 +164,8 @@ void writeTriaxialCheckpoint(const std::string& path, const TriaxialConfig& conf
         const std::uint64_t tail[2] = {hb.bytes, hb.hash};
         f.seekp(8);
         f.write(reinterpret_cast<const char*>(tail), sizeof tail);
-        f.flush();
-        if (!p || !f) throw Error(path + ": cannot write (disk full?)");
+        if (!p) f.setstate(std::ios::badbit);  // the payload's bytes did not all reach the file
+        out.close(f);
     }
     out.commit();
 }
@@ -217,7 +218,7 @@ void trimRunAfterCheckpoint(const std::string& dir, long steps)
             if (a != std::string::npos && b != std::string::npos && stepOf(line.substr(a + 1, b - a - 1)) <= steps) kept << line << "\n";
         }
         AtomicFile out(dir + name);
-        writeText(out.tempPath(), kept.str());
+        out.write(kept.str());
         out.commit();
     }
     if (std::filesystem::is_directory(dir + "/contacts"))
@@ -228,12 +229,6 @@ void trimRunAfterCheckpoint(const std::string& dir, long steps)
         }
 }
 
-void writeText(const std::string& path, const std::string& text)
-{
-    std::ofstream f(path);
-    f << text;
-    f.flush();
-    if (!f) throw Error(path + ": cannot write");
-}
+void writeText(const std::string& path, const std::string& text) { writeTextFile(path, text); }
 
 }  // namespace lsgrain

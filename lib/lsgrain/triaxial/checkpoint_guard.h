@@ -39,7 +39,8 @@ std::unique_ptr<std::istream> openTriaxialCheckpoint(const std::string& path, co
 /// after the checkpoint's `steps` (a resume continues from there).
 void trimRunAfterCheckpoint(const std::string& dir, long steps);
 
-/// Writes `text` to `path` (truncating); throws lsgrain::Error "PATH: cannot write".
+/// Writes `text` as the whole of `path` (atomically, io/text_file.h); throws lsgrain::Error
+/// "PATH: cannot write..." (a full disk included).
 void writeText(const std::string& path, const std::string& text);
 
 }  // namespace lsgrain

@@ -9,8 +9,11 @@
 #include "lsgrain/triaxial/triaxial_run_impl.h"
 
 #include <Eigen/Eigenvalues>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 
 namespace lsgrain {
@@ -69,10 +72,17 @@ void TriaxialRun::Impl::writeRow()
 
 void TriaxialRun::Impl::append(const std::string& name, const std::string& text) const
 {
-    std::ofstream f(dir + "/" + name, std::ios::app);
+    const std::string path = dir + "/" + name;
+    std::error_code ec;
+    const std::uintmax_t before = std::filesystem::file_size(path, ec);
+    std::ofstream f(path, std::ios::app);
     f << text;
-    f.flush();
-    if (!f) throw Error(dir + "/" + name + ": cannot append");
+    f.close();
+    if (!f) {  // a full disk: no partial row stays behind
+        const std::string reason = std::strerror(errno);
+        if (!ec) std::filesystem::resize_file(path, before, ec);
+        throw Error(path + ": cannot append: " + reason);
+    }
 }
 
 /// VTK files and the contact records (contacts/contacts_STEP.bin and .csv, micro/contact_snapshot.h).
@@ -107,7 +117,7 @@ TriaxialResult TriaxialRun::Impl::result() const
 void TriaxialRun::Impl::writeSummary() const
 {
     AtomicFile out(dir + "/summary.json");
-    writeText(out.tempPath(), triaxialSummaryJson(result()));
+    out.write(triaxialSummaryJson(result()));
     out.commit();
 }
 
