@@ -1,4 +1,5 @@
-// VDB file I/O. writeVdb writes grids atomically (temporary + rename); readLevelSets returns every
+// VDB file I/O. writeVdb writes grids atomically (temporary, checked,
+// fsync, rename: a full disk is an error naming the file, and a previous file stays); readLevelSets returns every
 // float level-set grid in a file, readLevelSet the one of a name. Errors name the file: not a regular
 // file (io/input_file.h), not a VDB, truncated, no level set, a grid that is no usable level set
 // (levelset/check_level_set.h). A grid whose narrow band is thinner than the one lsgrain builds

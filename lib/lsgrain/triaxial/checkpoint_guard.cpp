@@ -2,6 +2,7 @@
 
 #include "lsgrain/error.h"
 #include "lsgrain/io/atomic_file.h"
+#include "lsgrain/io/text_file.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -154,8 +155,8 @@ void writeTriaxialCheckpoint(const std::string& path, const TriaxialConfig& conf
         const std::uint64_t tail[2] = {hb.bytes, hb.hash};
         f.seekp(8);
         f.write(reinterpret_cast<const char*>(tail), sizeof tail);
-        f.flush();
-        if (!p || !f) throw Error(path + ": cannot write (disk full?)");
+        if (!p) f.setstate(std::ios::badbit);  // the payload's bytes did not all reach the file
+        out.close(f);
     }
     out.commit();
 }
@@ -199,12 +200,6 @@ std::unique_ptr<std::istream> openTriaxialCheckpoint(const std::string& path, co
     return f;
 }
 
-void writeText(const std::string& path, const std::string& text)
-{
-    std::ofstream f(path);
-    f << text;
-    f.flush();
-    if (!f) throw Error(path + ": cannot write");
-}
+void writeText(const std::string& path, const std::string& text) { writeTextFile(path, text); }
 
 }  // namespace lsgrain

@@ -36,7 +36,8 @@ void writeTriaxialCheckpoint(const std::string& path, const TriaxialConfig& conf
 /// Returns a stream at the run state, after the config block.
 std::unique_ptr<std::istream> openTriaxialCheckpoint(const std::string& path, const TriaxialConfig& config);
 
-/// Writes `text` to `path` (truncating); throws lsgrain::Error "PATH: cannot write".
+/// Writes `text` as the whole of `path` (atomically, io/text_file.h); throws lsgrain::Error
+/// "PATH: cannot write..." (a full disk included).
 void writeText(const std::string& path, const std::string& text);
 
 }  // namespace lsgrain
