@@ -77,6 +77,7 @@ add_library(lsgrain
   lsgrain/micro/micro_measures.cpp
   lsgrain/micro/analyze_run.cpp
   lsgrain/micro/force_chains.cpp
+  lsgrain/progress_printer.cpp
 )
 add_library(lsgrain::lsgrain ALIAS lsgrain)
 target_include_directories(lsgrain PUBLIC

@@ -34,6 +34,7 @@ add_executable(lsgrain_tests
   test_reliability.cpp
   test_check_vdb_file.cpp
   test_triaxial_study.cpp
+  test_progress_printer.cpp
   dem_support.cpp
 )
 find_package(ZLIB REQUIRED)  # the test's own reader of compressed .vtp (test_dem_vtk.cpp)
@@ -65,6 +66,13 @@ add_test(NAME cli.study_triaxial_plots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/
 set_tests_properties(cli.errors cli.vdb_readers cli.meshlab_apss cli.study cli.study_triaxial_plots PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 add_test(NAME cli.errors_triaxial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors_triaxial.sh $<TARGET_FILE:lsgrain_cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_errors_triaxial)
 set_tests_properties(cli.errors_triaxial PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
+# Progress lines in a batch job's log (stderr a file, --progress-every 1).
+add_test(NAME cli.progress_log COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/progress_log.sh $<TARGET_FILE:lsgrain_cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_progress_log)
+set_tests_properties(cli.progress_log PROPERTIES LABELS cli)
+# scripts/paraview_state.py in pvpython under Xvfb: the PNG of a small run, and its state reloaded; skipped without ParaView.
+add_test(NAME cli.paraview_state COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/paraview_state.sh $<TARGET_FILE:lsgrain_cli>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_paraview_state)
+set_tests_properties(cli.paraview_state PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 # Headless Blender imports an abraded particle's .vdb and meshes A30.0 (docs/dcc.md); skipped without blender.
 add_test(NAME cli.blender_vdb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/blender_vdb.sh $<TARGET_FILE:lsgrain_cli>
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_blender_vdb)
@@ -93,6 +101,12 @@ if(TARGET lsgrain_python AND TARGET lsgrain_cli)
     "PYTHONPATH=$<TARGET_FILE_DIR:lsgrain_python>;LSGRAIN_CLI=$<TARGET_FILE:lsgrain_cli>;LSGRAIN_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
 endif()
 
+# pip install . into a fresh venv, offline: setup.py builds the module again with our CMake (build-pip/).
+if(TARGET lsgrain_python)
+  add_test(NAME python.pip_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/pip_install.sh ${PROJECT_SOURCE_DIR}
+           ${CMAKE_CURRENT_BINARY_DIR}/pip_install)
+  set_tests_properties(python.pip_install PROPERTIES LABELS "python;install" SKIP_RETURN_CODE 77 TIMEOUT 1800)
+endif()
 # LIGGGHTS with our styles against our engine (issue 16), on 1, 2 and 4 MPI ranks
 # (--oversubscribe: this machine has 2 cores; OMPI_ALLOW_RUN_AS_ROOT: CI runs as root).
 if(LSGRAIN_HAVE_LIGGGHTS)
@@ -125,6 +139,9 @@ if(LSGRAIN_HAVE_LIGGGHTS AND TARGET lsgrain_cli AND TARGET lsgrain_liggghts_driv
   add_test(NAME liggghts.triaxial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/liggghts/triaxial.sh $<TARGET_FILE:lsgrain_cli>
            $<TARGET_FILE:lsgrain_liggghts_driver> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/liggghts_triaxial)
   set_tests_properties(liggghts.triaxial PROPERTIES LABELS liggghts TIMEOUT 1800)
+  add_test(NAME liggghts.progress_log COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/progress_log.sh $<TARGET_FILE:lsgrain_cli>
+           ${CMAKE_CURRENT_BINARY_DIR}/liggghts_progress_log $<TARGET_FILE:lsgrain_liggghts_driver>)
+  set_tests_properties(liggghts.progress_log PROPERTIES LABELS liggghts)
   # 500 particles compressed to 100 kPa and sheared to 5 %, both engines, 2 ranks: the same bytes (~15 min).
   add_test(NAME long:liggghts.compression500 COMMAND bash -c
            "${PROJECT_SOURCE_DIR}/scripts/bench_liggghts.sh --particles 500 --strain 0.05 --ranks 2 | tee /dev/stderr | grep -q 'same bytes'")

@@ -16,6 +16,7 @@
 #include "lsgrain/liggghts/styles.h"
 
 #include "lsgrain/error.h"
+#include "lsgrain/progress_printer.h"
 #include "lsgrain/study/triaxial_study.h"
 #include "lsgrain/triaxial/triaxial_config.h"
 #include "lsgrain/triaxial/triaxial_run.h"
@@ -49,6 +50,7 @@ int runProtocol(int argc, char** argv, int rank)
     const bool study = std::strcmp(argv[1], "study") == 0;
     std::string config, out, error;
     bool resume = false;
+    double progressEvery = 60;  // seconds between progress lines in a log (stderr not a terminal); 0: none
     int k = 2;
     if (study && (argc < 3 || std::strcmp(argv[2], "triaxial") != 0)) error = "usage: lsgrain-liggghts study triaxial CONFIG --out DIR [--resume]";
     else if (study) k = 3;
@@ -56,11 +58,16 @@ int runProtocol(int argc, char** argv, int rank)
         const std::string a = argv[k];
         if ((a == "--out" || a == "-o") && k + 1 < argc) out = argv[++k];
         else if (a == "--resume") resume = true;
+        else if (a == "--progress-every" && k + 1 < argc) {
+            char* end = nullptr;
+            progressEvery = std::strtod(argv[++k], &end);
+            if (end == argv[k] || *end || !(progressEvery >= 0 && progressEvery <= 1e7)) error = "--progress-every: seconds in [0, 1e7], got '" + std::string(argv[k]) + "'";
+        }
         else if (config.empty() && a[0] != '-') config = a;
         else error = "unknown argument '" + a + "'";
     }
     if (error.empty() && (config.empty() || out.empty()))
-        error = std::string("usage: lsgrain-liggghts ") + (study ? "study triaxial" : "triaxial") + " CONFIG --out DIR [--resume]";
+        error = std::string("usage: lsgrain-liggghts ") + (study ? "study triaxial" : "triaxial") + " CONFIG --out DIR [--resume] [--progress-every SECONDS]";
     lsgrain::TriaxialConfig c;
     lsgrain::TriaxialStudyConfig sc;
     if (error.empty())  // rank 0 reads the config; its message is the one printed
@@ -91,21 +98,14 @@ int runProtocol(int argc, char** argv, int rank)
         lsgrain::Callbacks cb;
         cb.stop = [] { return gStop != 0; };
         cb.warn = [](const std::string& w) { std::fprintf(stderr, "lsgrain-liggghts: warning: %s\n", w.c_str()); };
-        if (isatty(2)) {
-            auto last = std::make_shared<std::chrono::steady_clock::time_point>();
-            cb.progress = [last](const lsgrain::Progress& p) {
-                const auto now = std::chrono::steady_clock::now();
-                if (now - *last < std::chrono::seconds(2)) return;
-                *last = now;
-                std::fprintf(stderr, "\r%s: %s\033[K", p.item.empty() ? "triaxial" : p.item.c_str(), p.text.c_str());
-            };
-        }
+        lsgrain::ProgressPrinter printer(stderr, lsgrain::ProgressPrinter::isTerminal(stderr), {progressEvery, 2.0, "lsgrain-liggghts: "});
+        cb.progress = printer.callback();
         int ranks = 1;
         MPI_Comm_size(MPI_COMM_WORLD, &ranks);
         const auto t0 = std::chrono::steady_clock::now();
         if (study) {
             const lsgrain::TriaxialStudyResult r = lsgrain::runTriaxialStudy(sc, out, resume, cb, engine);
-            if (isatty(2)) std::fprintf(stderr, "\n");
+            printer.finish();
             std::printf("study (LIGGGHTS, %d ranks): %zu levels in %.1f s; %s/levels.csv\n", ranks, r.rows.size(),
                         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), out.c_str());
             return 0;
@@ -117,7 +117,7 @@ int runProtocol(int argc, char** argv, int rank)
         run.run(cb);
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const lsgrain::TriaxialResult r = run.result();
-        if (isatty(2)) std::fprintf(stderr, "\n");
+        printer.finish();
         std::printf("triaxial (LIGGGHTS, %d ranks): e0 %.4f, phi_peak %.2f deg, done at step %ld (%ld steps in %.1f s: %.0f particle-steps/s with %zu particles); "
                     "%s/summary.json\n",
                     ranks, r.e0, r.phiPeakDeg, run.status().steps, run.status().steps - s0, wall,
@@ -125,7 +125,7 @@ int runProtocol(int argc, char** argv, int rank)
                     run.simulation().bodies().size(), out.c_str());
         return 0;
     } catch (const lsgrain::Interrupted& e) {
-        std::fprintf(stderr, "\nlsgrain-liggghts: interrupted: %s\n", e.what());
+        std::fprintf(stderr, "lsgrain-liggghts: interrupted: %s\n", e.what());  // the printer closed its line
         return 130;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "lsgrain-liggghts: error: %s\n", e.what());

@@ -21,10 +21,16 @@ int main(int argc, char** argv)
     app.set_version_flag("--version", LSGRAIN_VERSION);
     int threads = 0;
     app.add_option("--threads,-j", threads, "worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
+    double progressEvery = 60;
+    app.add_option("--progress-every", progressEvery,
+                   "seconds between progress lines when stderr is not a terminal (a batch job's log; 0 = none)")
+        ->check(CLI::Range(0.0, 1e7))->capture_default_str();
+    app.fallthrough();  // the global options also after the subcommand (inherited by each subcommand)
     std::unique_ptr<tbb::global_control> limit;
     app.parse_complete_callback([&] {
         if (threads > 0)
             limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
+        lsgrain::cli::setProgressEvery(progressEvery);
     });
     lsgrain::cli::addShapeCommand(app);
     lsgrain::cli::addMesh2VdbCommand(app);

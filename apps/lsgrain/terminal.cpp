@@ -2,16 +2,15 @@
 
 #include "lsgrain/error.h"
 
-#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <mutex>
-#include <unistd.h>
 
 namespace lsgrain::cli {
 namespace {
 volatile std::sig_atomic_t g_interrupted = 0;
 std::mutex g_ioMutex;
+double g_progressEvery = 60;
 extern "C" void onSignal(int) { g_interrupted = 1; }
 }  // namespace
 
@@ -34,34 +33,37 @@ void printWarning(const std::string& msg)
     std::fprintf(stderr, "lsgrain: warning: %s\n", msg.c_str());
 }
 
+void setProgressEvery(double seconds) { g_progressEvery = seconds; }
+
 ProgressLine::ProgressLine(std::string what, std::size_t total)
-    : what_(std::move(what)), total_(total), tty_(::isatty(STDERR_FILENO) == 1)
+    : what_(std::move(what)), total_(total),
+      printer_(stderr, ProgressPrinter::isTerminal(stderr), ProgressPrinterOptions{g_progressEvery, 0.2, "lsgrain: "})
 {
 }
 
 ProgressLine::~ProgressLine()
 {
-    if (tty_ && (done_ > 0 || lastShow_ > 0.0)) std::fprintf(stderr, "\n");  // errors and summaries start on their own line
+    std::lock_guard<std::mutex> lock(g_ioMutex);
+    printer_.finish();  // errors and summaries start on their own line
+}
+
+std::string ProgressLine::counted(const std::string& text) const
+{
+    if (total_ == 0) return text;  // one task: its text names the stage
+    return what_ + " [" + std::to_string(done_.load()) + "/" + std::to_string(total_) + "] " + text;
 }
 
 void ProgressLine::step(const std::string& item)
 {
-    const std::size_t k = ++done_;
-    if (!tty_) return;
+    ++done_;
     std::lock_guard<std::mutex> lock(g_ioMutex);
-    std::fprintf(stderr, "\r\033[K%s [%zu/%zu] %s", what_.c_str(), k, total_, item.c_str());
-    std::fflush(stderr);
+    printer_.show(counted(item + " done"), true);
 }
 
 void ProgressLine::show(const std::string& text)
 {
-    if (!tty_) return;
     std::lock_guard<std::mutex> lock(g_ioMutex);
-    const double now = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-    if (now - lastShow_ < 0.2) return;
-    lastShow_ = now;
-    std::fprintf(stderr, "\r\033[K%s [%zu/%zu done] %s", what_.c_str(), done_.load(), total_, text.c_str());
-    std::fflush(stderr);
+    printer_.show(counted(text));
 }
 
 Callbacks terminalCallbacks(ProgressLine& line)

@@ -141,7 +141,7 @@ TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& c, const std::st
     const int levels = int(c.levelsPct.size());
     std::vector<double> fraction(std::size_t(levels), 0.0);  // of each level done: the study's progress
     std::mutex reportMutex;                                   // levels side by side report from their threads
-    auto report = [&](int i, const std::string& stage, double eps1, double levelFraction) {
+    auto report = [&](int i, const std::string& stage, double eps1, double levelFraction, double stepsPerSecond) {
         if (!cb.progress) return;
         std::lock_guard<std::mutex> lock(reportMutex);
         fraction[std::size_t(i)] = levelFraction;
@@ -150,10 +150,11 @@ TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& c, const std::st
         for (double f : fraction) done += f;
         Progress p{stage, levelName(c.levelsPct[std::size_t(i)]), done, double(levels), "levels", -1, ""};
         if (p.done > 0.02) p.remainingSeconds = elapsed / p.done * (p.total - p.done);
-        char buf[200], left[48] = "";
+        char buf[240], rate[48] = "", left[48] = "";
+        if (stepsPerSecond > 0) std::snprintf(rate, sizeof rate, ", %.0f steps/s", stepsPerSecond);
         if (p.remainingSeconds >= 0) std::snprintf(left, sizeof left, ", study %.0f min left", p.remainingSeconds / 60);
-        std::snprintf(buf, sizeof buf, "level %d/%d A_l %.1f %%: %s, eps1 %.3f%s", i + 1, levels, c.levelsPct[std::size_t(i)], stage.c_str(),
-                      eps1, left);
+        std::snprintf(buf, sizeof buf, "level %d/%d A_l %.1f %%: %s, eps1 %.3f%s%s", i + 1, levels, c.levelsPct[std::size_t(i)], stage.c_str(),
+                      eps1, rate, left);
         p.text = buf;
         cb.report(p);
     };
@@ -198,7 +199,7 @@ TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& c, const std::st
             const TriaxialStatus& st = run.status();
             const double f = st.stage == 0 ? 0.1 * std::min(1.0, double(st.steps) / double(tc.maxCompressionSteps))
                                            : 0.1 + 0.9 * std::min(1.0, st.axialStrain / tc.axialStrain);
-            report(int(i), st.stage == 0 ? "compression" : "shear", st.axialStrain, f);
+            report(int(i), st.stage == 0 ? "compression" : "shear", st.axialStrain, f, st.stepsPerSecond);
         };
         try {
             run.run(levelCb);
@@ -206,7 +207,7 @@ TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& c, const std::st
             throw Interrupted("interrupted in level " + levelName(level) + " at step " + std::to_string(run.status().steps) +
                               ": checkpoint written, resume continues the study");
         }
-        report(int(i), "analysis", tc.axialStrain, 1.0);
+        report(int(i), "analysis", tc.axialStrain, 1.0, 0.0);
         Callbacks analysisCb = cb.within(levelName(level));
         analysisCb.stop = stop;
         analyzeRun(runDir, {}, analysisCb);
