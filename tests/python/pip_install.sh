@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# `pip install .` offline into a fresh venv (Debian's setuptools, wheel and pybind11 through
-# --system-site-packages; no index, no build isolation): the module imports from the venv with its
+# `pip install .` offline into a fresh venv (Debian's setuptools and wheel through
+# --system-site-packages, pybind11-dev for CMake; no index, no build isolation): the module imports from the venv with its
 # own liblsgrain (lsgrain.libs/, RUNPATH $ORIGIN/lsgrain.libs), has the project's version, and
 # measures a sphere. Skips (77) where python3-venv, setuptools, wheel or pybind11 is missing.
 # usage: pip_install.sh SOURCE_DIR WORK_DIR
@@ -10,7 +10,8 @@ py=/usr/bin/python3  # Debian's: NumPy and the build tools are its packages
 skip() { echo "SKIP: $1"; exit 77; }
 [ -x $py ] || skip "no $py"
 $py -c "import venv, ensurepip" 2>/dev/null || skip "python3 -m venv needs Debian's python3-venv"
-for m in setuptools wheel pybind11 numpy; do $py -c "import $m" 2>/dev/null || skip "no $m for $py (Debian: python3-$m)"; done
+for m in setuptools wheel numpy; do $py -c "import $m" 2>/dev/null || skip "no $m for $py (Debian: python3-$m)"; done
+[ -f /usr/lib/cmake/pybind11/pybind11Config.cmake ] || [ -f /usr/share/cmake/pybind11/pybind11Config.cmake ] || skip "no pybind11 for CMake (Debian: pybind11-dev)"
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 $py -m venv --system-site-packages venv || { echo "FAIL: python3 -m venv"; exit 1; }
 t0=$(date +%s)
