@@ -101,11 +101,12 @@ if(TARGET lsgrain_python AND TARGET lsgrain_cli)
     "PYTHONPATH=$<TARGET_FILE_DIR:lsgrain_python>;LSGRAIN_CLI=$<TARGET_FILE:lsgrain_cli>;LSGRAIN_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
 endif()
 
-# pip install . into a fresh venv, offline: setup.py builds the module again with our CMake (build-pip/).
+# pip install . into a fresh venv, offline: setup.py builds the library and module again with our
+# CMake (build-pip/): 5.2 min here with ccache hits (a loaded 2-core machine), so a long test.
 if(TARGET lsgrain_python)
-  add_test(NAME python.pip_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/pip_install.sh ${PROJECT_SOURCE_DIR}
+  add_test(NAME long:python.pip_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/pip_install.sh ${PROJECT_SOURCE_DIR}
            ${CMAKE_CURRENT_BINARY_DIR}/pip_install)
-  set_tests_properties(python.pip_install PROPERTIES LABELS "python;install" SKIP_RETURN_CODE 77 TIMEOUT 1800)
+  set_tests_properties(long:python.pip_install PROPERTIES LABELS "long;python;install" SKIP_RETURN_CODE 77 TIMEOUT 1800)
 endif()
 # LIGGGHTS with our styles against our engine (issue 16), on 1, 2 and 4 MPI ranks
 # (--oversubscribe: this machine has 2 cores; OMPI_ALLOW_RUN_AS_ROOT: CI runs as root).
