@@ -102,7 +102,7 @@ if(TARGET lsgrain_python AND TARGET lsgrain_cli)
 endif()
 
 # pip install . into a fresh venv, offline: setup.py builds the library and module again with our
-# CMake (build-pip/): 5.2 min here with ccache hits (a loaded 2-core machine), so a long test.
+# CMake (build-pip/): 9.4 min in all here (pip 5.2 min with ccache hits, the venv 3 min; a 2-core machine at load 20): long.
 if(TARGET lsgrain_python)
   add_test(NAME long:python.pip_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/pip_install.sh ${PROJECT_SOURCE_DIR}
            ${CMAKE_CURRENT_BINARY_DIR}/pip_install)
