@@ -1,5 +1,5 @@
-// ProgressPrinter's throttle with an injected clock: a log gets the first line and then one line
-// per `everySeconds`, stamped with the elapsed time; a terminal gets rewrites at most every
+// ProgressPrinter's throttle with an injected clock: a log gets one line per `everySeconds` (the
+// first one interval after the start), stamped with the elapsed time; a terminal gets rewrites at most every
 // `terminalSeconds`, finished items at once, and one closing newline.
 #include "lsgrain/progress_printer.h"
 
@@ -41,17 +41,16 @@ TEST_CASE("progress printer: a log gets one stamped line per interval", "[progre
     double now = 1000.0;  // the clock's origin is arbitrary: stamps count from the printer's making
     lsgrain::ProgressPrinter p(out.f, false, {10.0, 0.2, "lsgrain: "}, [&now] { return now; });
     std::vector<bool> printed;
-    // A report every 0.5 s for 35 s: lines at 0, 10, 20, 30 s (each >= 10 s after the last).
+    // A report every 0.5 s for 35 s: lines at 10, 20, 30 s (each >= 10 s after the last or the start).
     for (int k = 0; k <= 70; ++k, now += 0.5) printed.push_back(p.show("shear, eps1 " + std::to_string(k)));
     p.finish();  // a log has no open line: no newline added
     const std::vector<std::string> l = lines(out.text());
-    REQUIRE(l.size() == 4);
-    CHECK(l[0] == "lsgrain: [0:00:00] shear, eps1 0");
-    CHECK(l[1] == "lsgrain: [0:00:10] shear, eps1 20");
-    CHECK(l[2] == "lsgrain: [0:00:20] shear, eps1 40");
-    CHECK(l[3] == "lsgrain: [0:00:30] shear, eps1 60");
-    CHECK(printed[0]);
-    CHECK_FALSE(printed[19]);  // 9.5 s after the first line
+    REQUIRE(l.size() == 3);
+    CHECK(l[0] == "lsgrain: [0:00:10] shear, eps1 20");
+    CHECK(l[1] == "lsgrain: [0:00:20] shear, eps1 40");
+    CHECK(l[2] == "lsgrain: [0:00:30] shear, eps1 60");
+    CHECK_FALSE(printed[0]);   // a command shorter than one interval prints nothing in a log
+    CHECK_FALSE(printed[19]);  // 9.5 s after the start
     CHECK(printed[20]);
     CHECK(out.text().find('\r') == std::string::npos);
     CHECK(out.text().find('\033') == std::string::npos);
@@ -62,9 +61,9 @@ TEST_CASE("progress printer: an urgent line in a log keeps the spacing; 0 s mean
     Capture out;
     double now = 0.0;
     lsgrain::ProgressPrinter p(out.f, false, {60.0, 0.2, ""}, [&now] { return now; });
-    CHECK(p.show("first"));
+    CHECK_FALSE(p.show("first"));
     now = 59.9;
-    CHECK_FALSE(p.show("item done", true));
+    CHECK_FALSE(p.show("item done", true));  // urgent skips a terminal's throttle, not a log's
     now = 3725.0;  // 1 h 2 min 5 s
     CHECK(p.show("later"));
     CHECK(lines(out.text()).back() == "[1:02:05] later");
@@ -98,11 +97,12 @@ TEST_CASE("progress printer: the callback shows the progress text, or one made f
     lsgrain::ProgressPrinter p(out.f, false, {1.0, 0.2, ""}, [&now] { return now; });
     lsgrain::Callbacks cb;
     cb.progress = p.callback();
-    cb.report({"shear", "", 2.5, 5.0, "% axial strain", 12.2, ""});
     now = 1.0;
+    cb.report({"shear", "", 2.5, 5.0, "% axial strain", 12.2, ""});
+    now = 2.0;
     cb.report({"shear", "", 3.0, 5.0, "% axial strain", -1, "shear, eps1 0.03, 100 steps/s"});
     const std::vector<std::string> l = lines(out.text());
     REQUIRE(l.size() == 2);
-    CHECK(l[0] == "[0:00:00] shear 2.5 of 5 % axial strain, 13 s left");
-    CHECK(l[1] == "[0:00:01] shear, eps1 0.03, 100 steps/s");
+    CHECK(l[0] == "[0:00:01] shear 2.5 of 5 % axial strain, 13 s left");
+    CHECK(l[1] == "[0:00:02] shear, eps1 0.03, 100 steps/s");
 }

@@ -18,6 +18,7 @@ ProgressPrinter::ProgressPrinter(std::FILE* out, bool terminal, ProgressPrinterO
     : out_(out), terminal_(terminal), options_(std::move(options)), clock_(clock ? std::move(clock) : Clock(steadySeconds))
 {
     start_ = clock_();
+    if (!terminal_) shown_ = true, last_ = start_;  // a log's first line after one interval: short commands print none
 }
 
 ProgressPrinter::~ProgressPrinter() { finish(); }

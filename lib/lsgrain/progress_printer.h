@@ -32,8 +32,9 @@ public:
     /// Whether `out` is a terminal (isatty on its descriptor).
     static bool isTerminal(std::FILE* out);
 
-    /// Prints `text` when the throttle allows: the first call, then once `everySeconds` (a log) or
-    /// `terminalSeconds` (a terminal) have passed since the last line. `urgent` (a finished item)
+    /// Prints `text` when the throttle allows: on a terminal the first call, then once
+    /// `terminalSeconds` have passed since the last line; in a log once `everySeconds` have passed
+    /// since the last line or the start (a command shorter than that prints none). `urgent` (a finished item)
     /// skips the terminal's throttle only: a log keeps its spacing. Returns whether it printed.
     /// Thread-safe.
     bool show(const std::string& text, bool urgent = false);
