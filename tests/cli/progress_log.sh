@@ -9,9 +9,9 @@ set -u
 bin=$1 work=$2 drv=${3:-}
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 "$bin" generate --out shapes --count 1 --seed 3 > /dev/null 2>&1 || { echo "FAIL: lsgrain generate"; exit 1; }
-# 8 copies of one generated shape: compression in ~1 s, then ~5 s of shear (6.6 s in all here).
+# 8 copies of one generated shape: compression in ~1 s, then ~10 s of shear (>= 3 lines also on a quiet machine).
 printf '[shapes]\nfiles = ["shapes/ballast_000.stl"]\ncopies = 8\nnodes = 200\nresolution = 20\n' > run.toml
-printf '[shear]\nstrain_rate = 0.003\naxial_strain = 0.03\n[specimen]\nsolid_fraction = 0.04\n[contact]\nmode = "deepest"\nrestitution = 0.5\n' >> run.toml
+printf '[shear]\nstrain_rate = 0.0015\naxial_strain = 0.03\n[specimen]\nsolid_fraction = 0.04\n[contact]\nmode = "deepest"\nrestitution = 0.5\n' >> run.toml
 printf '[output]\nevery = 100\ncheckpoint_every = 100000\n[integration]\ndensity_scaling = 100.0\n' >> run.toml
 if [ -n "$drv" ]; then
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
