@@ -102,6 +102,7 @@ add_library(lsgrain
   lsgrain/clumps/clump_frame.cpp
   lsgrain/clumps/clump_formats.cpp
   lsgrain/clumps/export_clumps.cpp
+  lsgrain/progress_printer.cpp
 )
 # The clump stage compiles file by file (changes to one do not rebuild a unity batch).
 set_source_files_properties(

@@ -38,6 +38,7 @@ add_executable(lsgrain_tests
   test_triaxial_study.cpp
   test_input_checks.cpp
   test_clumps.cpp
+  test_progress_printer.cpp
   dem_support.cpp
   test_write_failures.cpp
 )
@@ -87,6 +88,13 @@ endif()
 add_test(NAME cli.disk_full COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/disk_full.sh $<TARGET_FILE:lsgrain_cli>
          ${LSGRAIN_DISK_FULL_PYTHON} ${CMAKE_CURRENT_BINARY_DIR}/cli_disk_full)
 set_tests_properties(cli.disk_full PROPERTIES LABELS cli SKIP_RETURN_CODE 77 TIMEOUT 300)
+# Progress lines in a batch job's log (stderr a file, --progress-every 1).
+add_test(NAME cli.progress_log COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/progress_log.sh $<TARGET_FILE:lsgrain_cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_progress_log)
+set_tests_properties(cli.progress_log PROPERTIES LABELS cli)
+# scripts/paraview_state.py in pvpython under Xvfb: the PNG of a small run, and its state reloaded; skipped without ParaView.
+add_test(NAME cli.paraview_state COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/paraview_state.sh $<TARGET_FILE:lsgrain_cli>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_paraview_state)
+set_tests_properties(cli.paraview_state PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 # Headless Blender imports an abraded particle's .vdb and meshes A30.0 (docs/dcc.md); skipped without blender.
 add_test(NAME cli.blender_vdb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/blender_vdb.sh $<TARGET_FILE:lsgrain_cli>
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_blender_vdb)
@@ -132,6 +140,14 @@ if(TARGET lsgrain_python AND TARGET lsgrain_cli)
 endif()
 
 # LIGGGHTS with our styles against our engine, on 1, 2 and 4 MPI ranks
+# pip install . into a fresh venv, offline: setup.py builds the library and module again with our
+# CMake (build-pip/): 9.4 min in all here (pip 5.2 min with ccache hits, the venv 3 min; a 2-core machine at load 20): long.
+if(TARGET lsgrain_python)
+  add_test(NAME long:python.pip_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/pip_install.sh ${PROJECT_SOURCE_DIR}
+           ${CMAKE_CURRENT_BINARY_DIR}/pip_install)
+  set_tests_properties(long:python.pip_install PROPERTIES LABELS "long;python;install" SKIP_RETURN_CODE 77 TIMEOUT 1800)
+endif()
+# LIGGGHTS with our styles against our engine (issue 16), on 1, 2 and 4 MPI ranks
 # (--oversubscribe: this machine has 2 cores; OMPI_ALLOW_RUN_AS_ROOT: CI runs as root).
 if(LSGRAIN_HAVE_LIGGGHTS)
   add_executable(test_liggghts liggghts/test_liggghts.cpp liggghts/liggghts_session.cpp)
@@ -166,6 +182,9 @@ if(LSGRAIN_HAVE_LIGGGHTS AND TARGET lsgrain_cli AND TARGET lsgrain_liggghts_driv
   set_tests_properties(liggghts.triaxial PROPERTIES LABELS liggghts TIMEOUT 1800)
   add_test(NAME liggghts.usage COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/liggghts/usage.sh $<TARGET_FILE:lsgrain_liggghts_driver>)
   set_tests_properties(liggghts.usage PROPERTIES LABELS liggghts TIMEOUT 120)
+  add_test(NAME liggghts.progress_log COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/progress_log.sh $<TARGET_FILE:lsgrain_cli>
+           ${CMAKE_CURRENT_BINARY_DIR}/liggghts_progress_log $<TARGET_FILE:lsgrain_liggghts_driver>)
+  set_tests_properties(liggghts.progress_log PROPERTIES LABELS liggghts)
   # 500 particles compressed to 100 kPa and sheared to 5 %, both engines, 2 ranks: the same bytes (~15 min).
   add_test(NAME long:liggghts.compression500 COMMAND bash -c
            "${PROJECT_SOURCE_DIR}/scripts/bench_liggghts.sh --particles 500 --strain 0.05 --ranks 2 | tee /dev/stderr | grep -q 'same bytes'")
