@@ -24,7 +24,7 @@ namespace {
 
 openvdb::FloatGrid::Ptr sphere(const std::string& name)
 {
-    auto g = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(0.01f, openvdb::Vec3f(0.002f, 0, 0), 0.001f);
+    auto g = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(0.01f, openvdb::Vec3f(0.002f, 0, 0), 0.001f, 5.0f);
     g->setName(name);
     return g;
 }
@@ -117,7 +117,7 @@ TEST_CASE("checkVdbFile: a grid of few leaves (padded delayed-load metadata) pas
 {
     // Under 128 leaves, OpenVDB pads the delayed-load mask to 128 bytes before blosc compresses it.
     const std::string path = test::scratchDir("check-vdb-few") + "/few.vdb";
-    auto g = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(0.004f, openvdb::Vec3f(0), 0.001f, 3.0f);
+    auto g = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(0.004f, openvdb::Vec3f(0), 0.001f, 5.0f);
     REQUIRE(g->tree().leafCount() < 128);
     lsgrain::writeVdb(path, {g});
     REQUIRE(lsgrain::readLevelSets(path).front()->activeVoxelCount() == g->activeVoxelCount());

@@ -139,7 +139,7 @@ TEST_CASE("saveMesh: a binary STL's header names what it holds, and it still rea
 
 TEST_CASE("loadMesh refuses missing, empty and garbage files with one line naming them", "[mesh][io]")
 {
-    CHECK_THROWS_WITH(lsgrain::loadMesh(scratch("missing.stl").string()), Catch::Contains("missing.stl: cannot open"));
+    CHECK_THROWS_WITH(lsgrain::loadMesh(scratch("missing.stl").string()), Catch::Contains("missing.stl: no such file"));
     const fs::path e = scratch("empty.stl");
     writeText(e, "");
     CHECK_THROWS_WITH(lsgrain::loadMesh(e.string()), Catch::Contains("empty.stl: file is empty"));

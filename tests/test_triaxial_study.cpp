@@ -227,7 +227,7 @@ TEST_CASE("study: bad configs are one clear error and write nothing", "[study][t
     {  // shapes.resolution applies only when the study abrades: refused with a reused folder, then removed
         const fs::path cr = tinyConfig(d, "[study]\nlevels = [0, 20]\nabrasion = \"ab10\"\n");
         REQUIRE_THROWS_WITH(readTriaxialStudyConfig(cr.string()), Contains("shapes.resolution: applies when the study abrades"));
-        REQUIRE_THROWS_WITH(runTriaxialStudy(readTriaxialStudyConfig(withoutResolution(cr).string()), (d / "out").string(), false), Contains("b0.vdb: no level-set grid named 'A20.0'"));
+        REQUIRE_THROWS_WITH(runTriaxialStudy(readTriaxialStudyConfig(withoutResolution(cr).string()), (d / "out").string(), false), Contains("b0.vdb: has no grid A20.0"));
         CHECK(entries(d / "out") == 0);
     }
     refused("[study]\nlevels = [0]\n", "give at least one level above 0 %");

@@ -54,7 +54,7 @@ fill() {
 }
 
 # complete FILE REF: FILE is a whole output: equal to REF; a table appended row by row
-# (timeseries.csv, micro.csv) is REF's first rows; a .pvd is closed; checkpoint.bin holds the
+# (timeseries.csv, micro.csv) is REF's first rows; a .pvd is closed; summary.json is valid JSON; checkpoint.bin holds the
 # bytes its header announces (24 header bytes + payload).
 complete() {
   local f=$1 r=$2
@@ -64,6 +64,8 @@ complete() {
     timeseries.csv|micro.csv)
       cmp -s -n "$(stat -c %s "$f")" "$f" "$r" && [ -z "$(tail -c 1 "$f")" ] || echo "not whole rows of the control's";;
     *.pvd) [ "$(tail -n 1 "$f")" = "</VTKFile>" ] || echo "not closed";;
+    summary.json)  # a run that stopped keeps the summary of where it stood: whole JSON, not the control's
+      /usr/bin/python3 -c 'import json, sys; json.load(open(sys.argv[1]))' "$f" 2>/dev/null || echo "not valid JSON";;
     checkpoint.bin)
       local n; n=$(od -An -t u8 -j 8 -N 8 "$f" | tr -d ' ')
       [ "$(stat -c %s "$f")" = $((24 + n)) ] || echo "$(stat -c %s "$f") bytes, the header says $((24 + n))";;

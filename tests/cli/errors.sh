@@ -138,7 +138,7 @@ done
 expect_error "shape tiny (m read as mm)" "ballast_000.stl.*voxel size .* below the smallest" shape "$good" --units mm --csv "$work/out/x.csv"
 # Outputs that would overwrite an input, or whose name says another format.
 cp "$good" "$work/in.stl"
-expect_error "shape --csv INPUT"     "in.stl: is an input file"  shape "$work/in.stl" --csv "$work/in.stl"
+expect_error "shape --csv INPUT"     "in.stl: --csv writes CSV"  shape "$work/in.stl" --csv "$work/in.stl"
 expect_error "mesh2vdb -o INPUT"     "in.stl: is an input file"  mesh2vdb "$work/in.stl" -o "$work/in.stl"
 expect_error "asperity -o x.stl"     "x.stl: asperity writes PLY" asperity "$good" -o "$work/out/x.stl"
 cmp -s "$good" "$work/in.stl" && ok "input left intact" || bad "input overwritten"

@@ -12,9 +12,9 @@ pass=0; fail=0
 ok()  { pass=$((pass+1)); echo "ok   $1"; }
 bad() { fail=$((fail+1)); echo "FAIL $1"; }
 
-# config NAME EXTRA: a small config (8 copies of one generated shape) with EXTRA lines in [shapes] or after.
+# config NAME EXTRA [SIZE]: a small config (SIZE: "copies = 8" of one generated shape, or a count) with EXTRA lines in [shapes] or after.
 config() {
-  printf '[shapes]\nfiles = ["shapes/ballast_000.stl"]\ncopies = 8\nnodes = 200\nresolution = 20\n%b\n' "${2:-}" > "$work/$1.toml"
+  printf '[shapes]\nfiles = ["shapes/ballast_000.stl"]\n%b\nnodes = 200\nresolution = 20\n%b\n' "${3:-copies = 8}" "${2:-}" > "$work/$1.toml"
 }
 # ([integration] last: a line appended to it lands there)
 tail_cfg='[shear]\nstrain_rate = 0.0005\n[specimen]\nsolid_fraction = 0.04\n[contact]\nmode = "deepest"\nrestitution = 0.5\n[output]\nevery = 100\ncheckpoint_every = 100000\n[integration]\ndensity_scaling = 100.0'
@@ -52,15 +52,15 @@ if [ -d /proc/self ]; then
 fi
 # The config: a folder, bad counts, a scale below OpenVDB's voxel limit.
 expect_error "config is a folder"  "$W/shapes: is a directory, not a TOML config"      "$W/run" triaxial "$W/shapes" --out "$W/run"
-config count0 "count = 0";         expect_error "count 0"   "count0.toml: shapes.count: must lie in \\[1, 1000000\\], got 0" "$W/run" triaxial "$W/count0.toml" --out "$W/run"
-config count1e7 "count = 1e7";     expect_error "count 1e7" "count1e7.toml: shapes.count: must be an integer" "$W/run" triaxial "$W/count1e7.toml" --out "$W/run"
+config count0 "" "count = 0";         expect_error "count 0"   "count0.toml: shapes.count: must lie in \\[1, 1000000\\], got 0" "$W/run" triaxial "$W/count0.toml" --out "$W/run"
+config count1e7 "" "count = 1e7";     expect_error "count 1e7" "count1e7.toml: shapes.count: must be an integer" "$W/run" triaxial "$W/count1e7.toml" --out "$W/run"
 printf '[shapes]\nfiles = ["shapes/ballast_000.stl"]\ncopies = 2000000\n' > "$W/copies.toml"
 expect_error "copies"              "copies.toml: shapes.copies: must lie in \\[1, 1000000\\]" "$W/run" triaxial "$W/copies.toml" --out "$W/run"
 config scale "scale = 1e-6";       expect_error "scale 1e-6" "ballast_000.stl: shapes.scale = 1e-06 gives voxels of .* m, outside" "$W/run" triaxial "$W/scale.toml" --out "$W/run"
 # Set-up checks after the shapes, before the folder: the time step's stability, the memory estimate.
 config unstable "$tail_cfg\ntime_step_factor = 1.9"
 expect_error "stability"           "unstable.toml: simulation: time step .* is above the stability limit .*integration.time_step_factor, now 1.9" "$W/run" triaxial "$W/unstable.toml" --out "$W/run"
-config huge "count = 1000000\n$tail_cfg"
+config huge "$tail_cfg" "count = 1000000"
 expect_error "memory"              "huge.toml: 1000000 bodies need ~.* only .* of memory is available" "$W/run" triaxial "$W/huge.toml" --out "$W/run"
 
 # Resume: make a checkpoint (Ctrl-C writes one), then a changed friction and flipped bytes are refused.

@@ -292,6 +292,7 @@ def test_a_triaxial_run_from_python_writes_what_the_cli_writes(tmp_path):
             assert open(a, "rb").read() == open(b, "rb").read(), a  # same engine, same bytes
     assert compared >= 8  # timeseries, micro, summary, contacts, vtk
     summary = __import__("json").load(open(tmp_path / "py" / "summary.json"))
+    assert "shapes" in summary.pop("config")  # summary.json also holds the effective config; the rest is the result
     assert r.to_dict() == summary
     ts = lsgrain.read_timeseries(str(tmp_path / "py"))
     assert ts["eps1"][-1] >= 0.1 and len(ts["eps1"]) == len(ts["q_over_p_with_walls"]) > 3

@@ -209,7 +209,9 @@ void FireyFlow::advanceTo(double fraction, double tolerance, const Callbacks& cb
     Impl& m = *m_;
     if (!(fraction > 0.0 && fraction < 1.0)) throw Error("mass-loss target " + num(fraction) + " must lie in (0, 1)");
     if (!(tolerance > 0.0 && tolerance < 0.1)) throw Error("mass-loss tolerance " + num(tolerance) + " must lie in (0, 0.1)");
-    if (fraction < massLoss() - tolerance)
+    // A landing may overshoot its level by a few 1e-4 (abradeToLevels asks for each level again):
+    // refuse only a target clearly behind the flow.
+    if (fraction < massLoss() - std::max(tolerance, 1e-3))
         throw Error("mass-loss target " + num(100.0 * fraction) + " % is below the flow's present " + num(100.0 * massLoss()) +
                     " % (the flow only removes material)");
     double rate = 0.0;  // d(loss)/dt of the last step, to see the target coming

@@ -14,7 +14,7 @@ double bandHalfWidthVoxels(const openvdb::FloatGrid& grid) { return double(grid.
 openvdb::FloatGrid::Ptr widenBand(const openvdb::FloatGrid& grid, double halfWidthVoxels)
 {
     const double w = bandHalfWidthVoxels(grid);
-    if (!(halfWidthVoxels > w && halfWidthVoxels <= 20.0))
+    if (!(halfWidthVoxels > w * (1 + 1e-3) && halfWidthVoxels <= 20.0))  // float backgrounds: 1e-3 of slack
         throw Error("grid '" + grid.getName() + "': cannot widen a band of " + num(w) + " voxels to " + num(halfWidthVoxels) +
                     " (must be wider, at most 20)");
     // Chebyshev layers: k of them reach every voxel within k voxels (Euclidean) of the old band.
