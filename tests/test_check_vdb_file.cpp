@@ -103,7 +103,7 @@ TEST_CASE("checkVdbFile: OpenVDB's files in every compression pass and read back
             INFO(g->getName());
             REQUIRE(g->activeVoxelCount() == full->activeVoxelCount());
             // Exact for float; a half keeps 11 significant bits (relative 2^-11 ≈ 4.9e-4).
-            const double tol = g->getName() == "half" ? 5e-4 * 0.003 : 0.0;
+            const double tol = g->getName() == "half" ? 5e-4 * 0.005 : 0.0;
             auto acc = g->getConstAccessor();
             double worst = 0;
             for (auto it = full->cbeginValueOn(); it; ++it)

@@ -132,9 +132,11 @@ void readShapes(const Reader& r, const toml::table& t, const std::filesystem::pa
     const bool anyVdb = std::any_of(c.files.begin(), c.files.end(), isVdb);
     const bool anyMesh = !std::all_of(c.files.begin(), c.files.end(), isVdb);
     // A value the run would not use is refused, not dropped.
-    // (A path that does not exist yet, e.g. a folder still to be abraded, is reported when loaded.)
-    const bool allExist = std::all_of(c.files.begin(), c.files.end(), [](const std::string& f) { return std::filesystem::exists(f); });
-    if (t.get("grid") && !anyVdb && allExist) r.fail("shapes.grid", "names a grid of .vdb files, and shapes.files has none");
+    // A path without extension that does not exist yet (a folder still to be abraded) may hold .vdb files.
+    const bool maybeVdbFolder = std::any_of(c.files.begin(), c.files.end(), [](const std::string& f) {
+        return std::filesystem::path(f).extension().empty() && !std::filesystem::exists(f);
+    });
+    if (t.get("grid") && !anyVdb && !maybeVdbFolder) r.fail("shapes.grid", "names a grid of .vdb files, and shapes.files has none");
     for (const char* k : {"units", "resolution"})
         if (t.get(k) && !anyMesh) r.fail(std::string("shapes.") + k, "applies to meshes, and shapes.files has only .vdb files");
     if (t.get("copies") && t.get("count")) r.fail("shapes.count", "give shapes.count (bodies in all) or shapes.copies (bodies per shape), not both");
