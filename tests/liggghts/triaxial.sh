@@ -78,9 +78,9 @@ PY
 mkdir -p sa sb
 (cd sa && "$cli" -j 1 study triaxial ../tiny_study.toml --out s > ../sa.log 2>&1)
 (cd sb && mpirun -np 2 "$drv" study triaxial ../tiny_study.toml --out s > ../sb.log 2>&1)
-if grep -q "lacks critical_state" sa.log && grep -q "lacks critical_state" sb.log && [ -f sb/s/A20.0/summary.json ]; then
-  diff -rq -x checkpoint.bin -x liggghts -x "*.vdb" sa/s sb/s > diff.txt && say ok "study, 2 levels: lsgrain-liggghts study triaxial writes the same level folders" ||
-    say FAIL "study: $(head -3 diff.txt | tr '\n' ' ')"
+# A study shorter than the critical-state window is refused by both hosts before anything runs.
+if grep -q "shear.axial_strain: a study needs at least 0.4" sa.log && grep -q "shear.axial_strain: a study needs at least 0.4" sb.log && [ ! -e sa/s ] && [ ! -e sb/s ]; then
+  say ok "study to 2 %: both hosts refuse it naming shear.axial_strain, nothing written"
 else say FAIL "study: $(tail -2 sa.log sb.log | tr '\n' ' ')"; fi
 # docs/liggghts/in.example, as its header says to run it
 mkdir -p ex && for k in 000 001; do "$cli" mesh2vdb "$src/assets/particles/ballast_$k.stl" -o ex/ballast_$k.vdb -N 30 > /dev/null; done
