@@ -152,7 +152,7 @@ TEST_CASE("triaxial: a run stopped mid-shear and resumed ends identical to an un
         TriaxialRun part(c, (d / "part").string(), false);
         // Stop in the shear stage, a little after a checkpoint (rows written after it are dropped on resume).
         Callbacks cb;
-        cb.stop = [&] { return part.status().stage == 1 && (stoppedAt = part.simulation().steps()) % 1000 == 350; };
+        cb.stop = [&] { return part.status().stage == TriaxialStage::Shear && (stoppedAt = part.simulation().steps()) % 1000 == 350; };
         REQUIRE_THROWS_AS(part.run(cb), Interrupted);
     }
     TriaxialRun resumed(c, (d / "part").string(), true);

@@ -92,7 +92,7 @@ TEST_CASE("triaxial resume: damaged outputs are refused, a killed run's extra ou
         Callbacks cb;
         cb.stop = [&] {
             const long n = part.simulation().steps();
-            if (part.status().stage == 1 && savedAt == 0 && n % 1000 == 0)  // the checkpoint of step n is written
+            if (part.status().stage == TriaxialStage::Shear && savedAt == 0 && n % 1000 == 0)  // the checkpoint of step n is written
                 fs::copy_file(cp, saved, fs::copy_options::overwrite_existing), savedAt = n;
             return savedAt > 0 && (stoppedAt = n) % 1000 == 750;
         };

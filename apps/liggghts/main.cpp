@@ -19,6 +19,7 @@
 #include "lsgrain/progress_printer.h"
 #include "lsgrain/study/triaxial_study.h"
 #include "lsgrain/triaxial/triaxial_config.h"
+#include "lsgrain/triaxial/run_estimate.h"
 #include "lsgrain/triaxial/triaxial_run.h"
 
 #include "input.h"
@@ -35,7 +36,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -65,43 +65,102 @@ const char* const kHelp =
 volatile std::sig_atomic_t gStop = 0;
 void onStop(int) { gStop = 1; }
 
-// `triaxial CONFIG --out DIR [--resume]` or `study triaxial CONFIG --out DIR [--resume]`.
-int runProtocol(int argc, char** argv, int rank)
-{
-    const bool study = std::strcmp(argv[1], "study") == 0;
-    std::string config, out, error;
-    bool resume = false;
+struct ProtocolArgs {
+    bool study = false, resume = false, help = false;
+    std::string config, out;
     double progressEvery = 60;  // seconds between progress lines in a log (stderr not a terminal); 0: none
+};
+
+// `triaxial CONFIG --out DIR [--resume]` or `study triaxial CONFIG --out DIR [--resume]`; returns
+// the usage error ("" when none).
+std::string parseProtocolArgs(int argc, char** argv, ProtocolArgs& a)
+{
+    a.study = std::strcmp(argv[1], "study") == 0;
     int k = 2;
-    if (study && (argc < 3 || std::strcmp(argv[2], "triaxial") != 0)) error = "usage: lsgrain-liggghts study triaxial CONFIG --out DIR [--resume]";
-    else if (study) k = 3;
-    for (; k < argc && error.empty(); ++k) {
-        const std::string a = argv[k];
-        if (a == "--help" || a == "-h") {
-            if (rank == 0) std::fputs(kHelp, stdout);
+    if (a.study && (argc < 3 || std::strcmp(argv[2], "triaxial") != 0)) return "usage: lsgrain-liggghts study triaxial CONFIG --out DIR [--resume]";
+    if (a.study) k = 3;
+    for (; k < argc; ++k) {
+        const std::string w = argv[k];
+        if (w == "--help" || w == "-h") {
+            a.help = true;
+            return "";
+        }
+        if ((w == "--out" || w == "-o") && k + 1 < argc) a.out = argv[++k];
+        else if (w == "--resume") a.resume = true;
+        else if (w == "--progress-every" && k + 1 < argc) {
+            char* end = nullptr;
+            a.progressEvery = std::strtod(argv[++k], &end);
+            if (end == argv[k] || *end || !(a.progressEvery >= 0 && a.progressEvery <= 1e7))
+                return "--progress-every: seconds in [0, 1e7], got '" + std::string(argv[k]) + "'";
+        }
+        else if (a.config.empty() && w[0] != '-') a.config = w;
+        else return "unknown argument '" + w + "'";
+    }
+    if (a.config.empty() || a.out.empty())
+        return std::string("usage: lsgrain-liggghts ") + (a.study ? "study triaxial" : "triaxial") + " CONFIG --out DIR [--resume] [--progress-every SECONDS]";
+    return "";
+}
+
+// Rank 0's part: the run or the study, LIGGGHTS stepping over every rank.
+int runOnLeader(const ProtocolArgs& a, const lsgrain::TriaxialConfig& c, const lsgrain::TriaxialStudyConfig& sc)
+{
+    lsgrain::LiggghtsEngineSeries series(MPI_COMM_WORLD, lsgrain::liggghtsEngineOptions(c));  // however rank 0 leaves, its destructor ends the followers
+    auto engine = [&series] { return series.next(); };
+    try {
+        lsgrain::Callbacks cb;
+        cb.stop = [] { return gStop != 0; };
+        cb.warn = [](const std::string& w) { std::fprintf(stderr, "lsgrain-liggghts: warning: %s\n", w.c_str()); };
+        lsgrain::ProgressPrinter printer(stderr, lsgrain::ProgressPrinter::isTerminal(stderr), {a.progressEvery, 2.0, "lsgrain-liggghts: "});
+        cb.progress = printer.callback();
+        int ranks = 1;
+        MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+        const auto t0 = std::chrono::steady_clock::now();
+        if (a.study) {
+            const lsgrain::TriaxialStudyResult r = lsgrain::runTriaxialStudy(sc, a.out, a.resume, cb, engine);
+            printer.finish();
+            std::printf("study (LIGGGHTS, %d ranks): %zu levels in %.1f s; %s/levels.csv\n", ranks, r.rows.size(),
+                        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), a.out.c_str());
             return 0;
         }
-        if ((a == "--out" || a == "-o") && k + 1 < argc) out = argv[++k];
-        else if (a == "--resume") resume = true;
-        else if (a == "--progress-every" && k + 1 < argc) {
-            char* end = nullptr;
-            progressEvery = std::strtod(argv[++k], &end);
-            if (end == argv[k] || *end || !(progressEvery >= 0 && progressEvery <= 1e7)) error = "--progress-every: seconds in [0, 1e7], got '" + std::string(argv[k]) + "'";
-        }
-        else if (config.empty() && a[0] != '-') config = a;
-        else error = "unknown argument '" + a + "'";
+        lsgrain::TriaxialSetup setup;
+        setup.engine = engine();
+        lsgrain::TriaxialRun run(c, a.out, a.resume, cb, setup);
+        const long s0 = run.status().steps;
+        run.run(cb);
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const lsgrain::TriaxialResult r = run.result();
+        printer.finish();
+        std::printf("triaxial (LIGGGHTS, %d ranks): e0 %.4f, phi_peak %.2f deg, done at step %ld (%ld steps in %.1f s: %.0f particle-steps/s with %zu particles); "
+                    "%s/summary.json\n",
+                    ranks, r.e0, r.phiPeakDeg, run.status().steps, run.status().steps - s0, wall,
+                    wall > 0 ? double(run.simulation().bodies().size()) * double(run.status().steps - s0) / wall : 0.0,
+                    run.simulation().bodies().size(), a.out.c_str());
+        return 0;
+    } catch (const lsgrain::Interrupted& e) {
+        std::fprintf(stderr, "lsgrain-liggghts: interrupted: %s\n", e.what());  // the printer closed its line
+        return 130;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "lsgrain-liggghts: error: %s\n", e.what());
+        return 1;
     }
-    if (error.empty() && (config.empty() || out.empty()))
-        error = std::string("usage: lsgrain-liggghts ") + (study ? "study triaxial" : "triaxial") + " CONFIG --out DIR [--resume] [--progress-every SECONDS]";
+}
+
+// The protocol subcommands: rank 0 reads the config and leads, the other ranks serve its engines.
+int runProtocol(int argc, char** argv, int rank)
+{
+    ProtocolArgs a;
+    std::string error = parseProtocolArgs(argc, argv, a);
+    if (a.help) {
+        if (rank == 0) std::fputs(kHelp, stdout);
+        return 0;
+    }
     lsgrain::TriaxialConfig c;
     lsgrain::TriaxialStudyConfig sc;
     if (error.empty())  // rank 0 reads the config; its message is the one printed
         error = lsgrain::firstFailure(MPI_COMM_WORLD, [&] {
             if (rank != 0) return;
-            if (study) sc = lsgrain::readTriaxialStudyConfig(config), c = sc.triaxial;
-            else c = lsgrain::readTriaxialConfig(config);
-            if (!study && !resume && std::filesystem::exists(out + "/checkpoint.bin"))
-                throw lsgrain::Error(out + ": holds a run already (use --resume, or another folder)");
+            if (a.study) sc = lsgrain::readTriaxialStudyConfig(a.config), c = sc.triaxial;
+            else c = lsgrain::readTriaxialConfig(a.config), lsgrain::checkRunFolder(a.out, a.resume);
         });
     if (!error.empty()) {
         if (rank == 0) std::fprintf(stderr, "lsgrain-liggghts: error: %s\n", error.c_str());
@@ -115,47 +174,7 @@ int runProtocol(int argc, char** argv, int rank)
         lsgrain::LiggghtsEngineSeries::serve(MPI_COMM_WORLD);
         return 0;
     }
-    lsgrain::LiggghtsEngineOptions o;
-    o.law = c.law, o.density = c.density * c.densityScaling, o.damping.local = c.localDamping, o.nodes = c.nodes;
-    lsgrain::LiggghtsEngineSeries series(MPI_COMM_WORLD, o);  // however rank 0 leaves, its destructor ends the followers
-    auto engine = [&series] { return series.next(); };
-    try {
-        lsgrain::Callbacks cb;
-        cb.stop = [] { return gStop != 0; };
-        cb.warn = [](const std::string& w) { std::fprintf(stderr, "lsgrain-liggghts: warning: %s\n", w.c_str()); };
-        lsgrain::ProgressPrinter printer(stderr, lsgrain::ProgressPrinter::isTerminal(stderr), {progressEvery, 2.0, "lsgrain-liggghts: "});
-        cb.progress = printer.callback();
-        int ranks = 1;
-        MPI_Comm_size(MPI_COMM_WORLD, &ranks);
-        const auto t0 = std::chrono::steady_clock::now();
-        if (study) {
-            const lsgrain::TriaxialStudyResult r = lsgrain::runTriaxialStudy(sc, out, resume, cb, engine);
-            printer.finish();
-            std::printf("study (LIGGGHTS, %d ranks): %zu levels in %.1f s; %s/levels.csv\n", ranks, r.rows.size(),
-                        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), out.c_str());
-            return 0;
-        }
-        lsgrain::TriaxialSetup setup;
-        setup.engine = engine();
-        lsgrain::TriaxialRun run(c, out, resume, cb, setup);
-        const long s0 = run.status().steps;
-        run.run(cb);
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const lsgrain::TriaxialResult r = run.result();
-        printer.finish();
-        std::printf("triaxial (LIGGGHTS, %d ranks): e0 %.4f, phi_peak %.2f deg, done at step %ld (%ld steps in %.1f s: %.0f particle-steps/s with %zu particles); "
-                    "%s/summary.json\n",
-                    ranks, r.e0, r.phiPeakDeg, run.status().steps, run.status().steps - s0, wall,
-                    wall > 0 ? double(run.simulation().bodies().size()) * double(run.status().steps - s0) / wall : 0.0,
-                    run.simulation().bodies().size(), out.c_str());
-        return 0;
-    } catch (const lsgrain::Interrupted& e) {
-        std::fprintf(stderr, "lsgrain-liggghts: interrupted: %s\n", e.what());  // the printer closed its line
-        return 130;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "lsgrain-liggghts: error: %s\n", e.what());
-        return 1;
-    }
+    return runOnLeader(a, c, sc);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include "lsgrain/critical_state.h"
 #include "lsgrain/error.h"
 #include "lsgrain/triaxial/triaxial_config.h"
+#include "lsgrain/triaxial/run_estimate.h"
 #include "lsgrain/triaxial/triaxial_run.h"
 
 #include <chrono>
@@ -18,8 +19,7 @@ namespace {
 void runTriaxial(const std::string& config, const std::string& out, bool resume)
 {
     const TriaxialConfig c = readTriaxialConfig(config);  // every config error before anything is written
-    if (!resume && std::filesystem::exists(out + "/checkpoint.bin"))
-        throw Error(out + ": holds a run already (use --resume, or another folder)");
+    checkRunFolder(out, resume);                           // TriaxialRun checks it again, after the handler
     installInterruptHandler();
     ProgressLine progress("triaxial", 0);
     const Callbacks cb = terminalCallbacks(progress);

@@ -31,7 +31,7 @@ FireyOptions flowOptions(double b, double cfl)
 
 void bindStudy(py::module_& m);
 
-void bindAbrasion(py::module_& m)
+static void bindAbrasionClasses(py::module_& m)
 {
     py::class_<FireyFlow>(m, "FireyFlow",
                           "Firey's abrasion law (section 3.1) as Gaussian-curvature flow of a level set. b: the rate\n"
@@ -78,6 +78,10 @@ void bindAbrasion(py::module_& m)
             return "<lsgrain.AbrasionLevel " + levelName(l.targetPct) + ": " + num(l.massLossPct) + " %>";
         });
 
+}
+
+static void bindAbrasionCalls(py::module_& m)
+{
     m.def(
         "abrade_to_levels",
         [](const Grid& g, const std::vector<double>& levels, double tolerancePct, double b, double cfl,
@@ -131,6 +135,13 @@ void bindAbrasion(py::module_& m)
         "per particle and level], 'written': [stems], 'skipped': ['FILE: problem']}. progress(p: Progress):\n"
         "the abrasion of each file (p.item its stem), and each finished file (p.stage 'finished').\n"
         "Releases the GIL; Ctrl-C raises KeyboardInterrupt and writes nothing.");
+}
+
+// FireyFlow and AbrasionLevel, then the calls that abrade.
+void bindAbrasion(py::module_& m)
+{
+    bindAbrasionClasses(m);
+    bindAbrasionCalls(m);
 }
 
 void bindStudy(py::module_& m)

@@ -104,7 +104,7 @@ LoadedMesh loaded(const std::variant<std::string, Mesh>& source, const std::stri
 
 }  // namespace
 
-void bindGrid(py::module_& m)
+static void bindGridClass(py::module_& m)
 {
     py::class_<Grid>(m, "Grid",
                      "A narrow-band level set (openvdb FloatGrid): metres, positive outside. Shared, not copied:\n"
@@ -147,6 +147,10 @@ void bindGrid(py::module_& m)
                    std::to_string(g.grid->activeVoxelCount()) + " active voxels>";
         });
 
+}
+
+static void bindGridFiles(py::module_& m)
+{
     m.def(
         "read_vdb",
         [](const std::string& path) {
@@ -188,6 +192,10 @@ void bindGrid(py::module_& m)
         "A level-set particle from a mesh file (path) or a Mesh: voxel = D_eq / resolution, or\n"
         "voxel_size_m when > 0; a band of half_width_voxels each side. units: of a file's coordinates.");
 
+}
+
+static void bindMeasures(py::module_& m)
+{
     m.def(
         "measure",
         [](const Grid& g, double density, double eps) {
@@ -229,6 +237,14 @@ void bindGrid(py::module_& m)
         "raises lsgrain.Error, or with skip_bad=True is skipped with a warning. progress(p: Progress):\n"
         "each finished file (p.stage 'finished', p.item its stem). Releases the GIL; Ctrl-C raises\n"
         "KeyboardInterrupt.");
+}
+
+// The Grid class, .vdb files and particles, the shape measures.
+void bindGrid(py::module_& m)
+{
+    bindGridClass(m);
+    bindGridFiles(m);
+    bindMeasures(m);
 }
 
 }  // namespace lsgrain::python

@@ -109,7 +109,7 @@ py::dict recordDict(const ShapeRecord& r)
     return d;
 }
 
-void bindMesh(py::module_& m)
+static void bindMeshClass(py::module_& m)
 {
     py::class_<Mesh>(m, "Mesh", "A triangle mesh in metres, outward wound. Arrays are copies.")
         .def(py::init(&meshFromArrays), py::arg("vertices"), py::arg("triangles"),
@@ -122,6 +122,10 @@ void bindMesh(py::module_& m)
                    std::to_string(x.triangles.size()) + " triangles>";
         });
 
+}
+
+static void bindMeshCalls(py::module_& m)
+{
     m.def(
         "load_mesh",
         [](const std::string& path, const std::string& units, double strayShellFraction) {
@@ -174,6 +178,10 @@ void bindMesh(py::module_& m)
         "KeyboardInterrupt.\n"
         "Mean curvature as MeshLab shows it: k1 + k2 (2/R on a sphere of radius R).");
 
+}
+
+static void bindShapeRecord(py::module_& m)
+{
     py::class_<ShapeRecord>(m, "ShapeRecord", "What lsgrain measures on one particle (a row of `lsgrain shape`).")
         .def_readonly("name", &ShapeRecord::name)
         .def_readonly("source", &ShapeRecord::source)
@@ -201,6 +209,14 @@ void bindMesh(py::module_& m)
             return "<lsgrain.ShapeRecord " + r.name + ": D_eq " + num(r.indices.deq) + " m, alpha_p " +
                    num(r.indices.alphaPDeg) + " deg>";
         });
+}
+
+// Mesh and its calls, the ShapeRecord of a measure.
+void bindMesh(py::module_& m)
+{
+    bindMeshClass(m);
+    bindMeshCalls(m);
+    bindShapeRecord(m);
 }
 
 }  // namespace lsgrain::python

@@ -99,7 +99,7 @@ TriaxialConfig configOf(const py::object& config)
 
 }  // namespace
 
-void bindTriaxial(py::module_& m)
+static void bindTriaxialResult(py::module_& m)
 {
     m.attr("CRITICAL_STATE_STRAIN") = kCriticalStateStrain;
     py::class_<TriaxialResult>(m, "TriaxialResult", "What a triaxial run measured (the values of its summary.json). SI; NaN where not reached.")
@@ -107,7 +107,7 @@ void bindTriaxial(py::module_& m)
         .def_readonly("shapes", &TriaxialResult::shapes)
         .def_readonly("d50_m", &TriaxialResult::d50)
         .def_readonly("dt_s", &TriaxialResult::dt)
-        .def_readonly("stage", &TriaxialResult::stage, "0 isotropic compression, 1 triaxial shear, 2 done")
+        .def_property_readonly("stage", [](const TriaxialResult& r) { return lsgrain::stageNumber(r.stage); }, "0 isotropic compression, 1 triaxial shear, 2 done")
         .def_readonly("steps", &TriaxialResult::steps)
         .def_readonly("time_s", &TriaxialResult::time)
         .def_readonly("e0", &TriaxialResult::e0, "void ratio at the end of compression")
@@ -124,6 +124,10 @@ void bindTriaxial(py::module_& m)
                    ", phi_c " + (r.critical() ? num(r.phiCDeg) + " deg" : std::string("not reached")) + ">";
         });
 
+}
+
+static void bindTriaxialRuns(py::module_& m)
+{
     m.def(
         "triaxial",
         [](const py::object& config, const std::string& outDir, bool resume,
@@ -174,6 +178,10 @@ void bindTriaxial(py::module_& m)
         "progress(p: Progress): p.item the level ('A20.0'), p.stage, p.done of p.total in 'levels',\n"
         "p.remaining_s the whole study's. Releases the GIL; Ctrl-C raises\n"
         "KeyboardInterrupt after a checkpoint (resume=True continues).");
+}
+
+static void bindRunFiles(py::module_& m)
+{
     m.def("read_timeseries", &readTimeseries, py::arg("run_dir"),
           "A run's timeseries.csv as {column: float64 array}, the units in the column names.");
     m.def(
@@ -193,6 +201,14 @@ void bindTriaxial(py::module_& m)
         "What `lsgrain analyze RUN_DIR` does: the micromechanics of a run's contact snapshots into\n"
         "out (default RUN_DIR/analysis). Returns {'snapshots', 'critical', 'out'}. progress(p: Progress):\n"
         "p.done of p.total 'snapshots'. Releases the GIL; Ctrl-C raises KeyboardInterrupt, nothing written.");
+}
+
+// TriaxialResult, the runs (triaxial, study_triaxial), the run folder readers.
+void bindTriaxial(py::module_& m)
+{
+    bindTriaxialResult(m);
+    bindTriaxialRuns(m);
+    bindRunFiles(m);
 }
 
 }  // namespace lsgrain::python

@@ -99,6 +99,7 @@ public:
     void load(std::istream& in);
 
 private:
+    void checkLoadedState() const;  // throws "simulation state: corrupt (...)" for a state no run reaches
     struct Contact : NodeCache {                   // the node lists: dem/pair_contact.h
         int a = 0, b = 0;                          // b: a body or a wall side (contact_side.h)
         ContactHistory history;

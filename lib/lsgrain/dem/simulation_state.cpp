@@ -172,6 +172,11 @@ void Simulation::load(std::istream& is)
     i.get(magic);
     if (magic != kMagic) throw Error("simulation state: truncated or corrupt (no end mark)");
     started_ = started, forcesValid_ = valid;
+    checkLoadedState();
+}
+
+void Simulation::checkLoadedState() const
+{
     // What step() relies on and a saved run always satisfies (fuzz_checkpoint found these).
     const int nb = int(bodies_.size()), nw = int(walls_.size());
     if (steps_ < 0 || !(time_ >= 0 && std::isfinite(time_)) || !(dt_ >= 0 && std::isfinite(dt_)) || (started_ && dt_ == 0))

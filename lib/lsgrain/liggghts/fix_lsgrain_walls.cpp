@@ -1,4 +1,5 @@
 #include "lsgrain/liggghts/fix_lsgrain_walls.h"
+#include "lsgrain/dem/box_walls.h"
 #include "lsgrain/liggghts/pair_lsgrain.h"
 
 #include "lsgrain/error.h"
@@ -122,9 +123,8 @@ void FixLsgrainWalls::initial_integrate(int)
     // then the wall moves by velocity x dt.
     const double dt = update->dt;
     if (boxAreas_ && walls_.size() == 6) {
-        const auto& w = walls_;
-        const Eigen::Vector3d L(w[1].point.x() - w[0].point.x(), w[3].point.y() - w[2].point.y(), w[5].point.z() - w[4].point.z());
-        for (int k = 0; k < 6; ++k) walls_[std::size_t(k)].area = L[(k / 2 + 1) % 3] * L[(k / 2 + 2) % 3];
+        const Eigen::Vector3d L = boxSize(walls_);
+        for (int k = 0; k < kBoxWalls; ++k) walls_[std::size_t(k)].area = boxFaceArea(L, k);
     }
     for (std::size_t w = 0; w < walls_.size(); ++w) {
         if (control_[w].servo) control_[w].law.control(walls_[w], dt);

@@ -1,4 +1,5 @@
 #include "lsgrain/liggghts/liggghts_engine.h"
+#include "lsgrain/dem/box_walls.h"
 #include "lsgrain/liggghts/collective.h"
 #include "lsgrain/liggghts/fix_lsgrain_nve.h"
 #include "lsgrain/liggghts/fix_lsgrain_walls.h"
@@ -284,7 +285,7 @@ void LiggghtsEngine::control(const TriaxialWallControl& c)
 {
     Message m;
     m.op = kControl;
-    m.numbers = {double(c.stage), c.servo.target, c.servo.alpha, c.servo.maxSpeed, c.servo.minStiffness, c.topSpeed, c.friction, c.wallFriction};
+    m.numbers = {double(stageNumber(c.stage)), c.servo.target, c.servo.alpha, c.servo.maxSpeed, c.servo.minStiffness, c.topSpeed, c.friction, c.wallFriction};
     broadcast(m);
     execute(m);
 }
@@ -292,16 +293,17 @@ void LiggghtsEngine::control(const TriaxialWallControl& c)
 void LiggghtsEngine::doControl(const Message& m)
 {
     const auto& d = m.numbers;
+    const bool shear = d[0] != stageNumber(TriaxialStage::Compression);
     ServoWall servo;
     servo.target = d[1], servo.alpha = d[2], servo.maxSpeed = d[3], servo.minStiffness = d[4];
     pair_->setFriction(d[6]);
-    for (int w = 0; w < 6; ++w) {
+    for (int w = kWallMinusX; w <= kWallTop; ++w) {
         walls_->setFriction(w, d[7]);
-        if (d[0] == 0 || w < 4) walls_->setServo(w, servo);
+        if (!shear || w <= kWallPlusY) walls_->setServo(w, servo);  // in shear the lateral walls only
     }
-    if (d[0] != 0) {
-        walls_->setVelocity(4, Eigen::Vector3d::Zero());
-        walls_->setVelocity(5, d[5] * walls_->walls()[5].normal);
+    if (shear) {
+        walls_->setVelocity(kWallBottom, Eigen::Vector3d::Zero());
+        walls_->setVelocity(kWallTop, d[5] * walls_->walls()[kWallTop].normal);
     }
 }
 

@@ -11,6 +11,7 @@
 #pragma once
 #include "lsgrain/dem/contact_law.h"
 #include "lsgrain/dem/rigid_body.h"
+#include "lsgrain/triaxial/triaxial_config.h"
 #include "lsgrain/triaxial/triaxial_engine.h"
 
 #include <mpi.h>
@@ -36,6 +37,10 @@ struct LiggghtsEngineOptions {
     Damping damping;           ///< fix lsgrain/nve's, set on it as numbers (no text in between)
     bool bothDirections = true;
 };
+
+/// The options a triaxial config sets: its contact law, the density with its scaling (kg/m^3),
+/// the local damping and the nodes per shape, as TriaxialRun gives them to our Simulation.
+LiggghtsEngineOptions liggghtsEngineOptions(const TriaxialConfig& c);
 
 class LiggghtsEngine : public TriaxialEngine {
 public:

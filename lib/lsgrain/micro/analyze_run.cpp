@@ -1,6 +1,7 @@
 #include "lsgrain/micro/analyze_run.h"
 
 #include "lsgrain/error.h"
+#include "lsgrain/triaxial_stage.h"
 #include "lsgrain/io/staging_folder.h"
 #include "lsgrain/io/text_file.h"
 #include "lsgrain/io/vtp_file.h"
@@ -74,7 +75,7 @@ AnalyzeResult analyzeRun(const std::string& runDir, const AnalyzeOptions& o, con
         const MicroMeasures m = microMeasures(s);
         csv += microCsvRow(s, m);
         normals += normalRows(s);
-        if (s.stage == 1 && s.eps1 >= o.critStrain) {
+        if (s.stage == stageNumber(TriaxialStage::Shear) && s.eps1 >= o.critStrain) {
             for (const auto& [name, v] : microColumns(s, m)) {
                 if (!crit.count(name)) order.push_back(name);
                 crit[name] += v;

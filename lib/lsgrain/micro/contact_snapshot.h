@@ -28,7 +28,7 @@ struct ContactSample {
 struct ContactSnapshot {
     double time = 0;            ///< s
     long step = 0;
-    int stage = 0;              ///< triaxial protocol: 0 compression, 1 shear, 2 done (-1: none)
+    int stage = 0;              ///< stageNumber of the triaxial stage (triaxial_stage.h); -1: none
     double eps1 = 0;            ///< axial strain
     Eigen::Vector3d box = Eigen::Vector3d::Zero();  ///< m, edge lengths (V = product)
     int bodies = 0;

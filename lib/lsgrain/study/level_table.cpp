@@ -1,6 +1,7 @@
 #include "lsgrain/study/level_table.h"
 
 #include "lsgrain/error.h"
+#include "lsgrain/triaxial_stage.h"
 #include "lsgrain/io/csv_columns.h"
 #include "lsgrain/io/text_file.h"
 #include "lsgrain/io/vdb_file.h"
@@ -83,11 +84,11 @@ TableRow levelRow(double level, const ShapeSetStats& sh, double scale, const std
     const bool hasBox = ts.find("box_x_m") && ts.find("mean_overlap_m");
     if (!hasBox) throw Error(tp + ": lacks the box_*_m and mean_overlap_m columns (a run from before lsgrain 0.2)");
     for (std::size_t r = 0; r < stage.size(); ++r) {
-        if (stage[r] == 0) {  // the last compression row: the end of compression
+        if (stage[r] == stageNumber(TriaxialStage::Compression)) {  // the last compression row: the end of compression
             for (int k = 0; k < 3; ++k) boxEnd[k] = ts.at(std::string("box_") + "xyz"[k] + "_m")[r];
             overlapEnd = ts.at("mean_overlap_m")[r] / d50;
         }
-        if (stage[r] == 1 && ts.at("eps1")[r] >= critStrain)
+        if (stage[r] == stageNumber(TriaxialStage::Shear) && ts.at("eps1")[r] >= critStrain)
             coordC += ts.at("coordination")[r], overlapC += ts.at("mean_overlap_m")[r] / d50, ++n;
     }
     if (n == 0) throw Error(tp + ": no shear row with eps1 >= " + num(critStrain));

@@ -106,13 +106,45 @@ void runLevelsSideBySide(const std::vector<std::size_t>& pending, int atOnce, co
     if (interrupted) std::rethrow_exception(interrupted);
 }
 
-}  // namespace
+/// The study's progress: each level's fraction done, summed over the levels (thread-safe).
+class StudyProgress {
+public:
+    StudyProgress(const TriaxialStudyConfig& c, const Callbacks& cb)
+        : c_(c), cb_(cb), fraction_(c.levelsPct.size(), 0.0), t0_(std::chrono::steady_clock::now()) {}
+    void finished(std::size_t i) { fraction_[i] = 1.0; }
+    void report(std::size_t i, const std::string& stage, double eps1, double levelFraction, double stepsPerSecond)
+    {
+        if (!cb_.progress) return;
+        std::lock_guard<std::mutex> lock(mutex_);
+        fraction_[i] = levelFraction;
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+        const int levels = int(fraction_.size());
+        double done = 0;
+        for (double f : fraction_) done += f;
+        const double level = c_.levelsPct[i];
+        Progress p{stage, levelName(level), done, double(levels), "levels", -1, ""};
+        if (p.done > 0.02) p.remainingSeconds = elapsed / p.done * (p.total - p.done);
+        char buf[240], rate[48] = "", left[48] = "";
+        if (stepsPerSecond > 0) std::snprintf(rate, sizeof rate, ", %.0f steps/s", stepsPerSecond);
+        if (p.remainingSeconds >= 0) std::snprintf(left, sizeof left, ", study %.0f min left", p.remainingSeconds / 60);
+        std::snprintf(buf, sizeof buf, "level %d/%d A_l %.1f %%: %s, eps1 %.3f%s%s", int(i) + 1, levels, level, stage.c_str(), eps1, rate, left);
+        p.text = buf;
+        cb_.report(p);
+    }
 
-TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& c, const std::string& dir, bool resume, const Callbacks& cb,
-                                     const std::function<std::shared_ptr<TriaxialEngine>()>& engine)
+private:
+    const TriaxialStudyConfig& c_;
+    const Callbacks& cb_;
+    std::vector<double> fraction_;
+    std::chrono::steady_clock::time_point t0_;
+    std::mutex mutex_;
+};
+
+/// Starts the study folder or checks the one to resume (study.json's settings must match), abrades
+/// the fresh set once where no abrasion folder is reused, and returns the abraded shapes (.vdb,
+/// one grid per level). Nothing is left of a study that fails here before it started.
+std::vector<std::string> prepareStudy(const TriaxialStudyConfig& c, const std::string& dir, bool resume, const Callbacks& cb)
 {
-    validateStudyLevels(c.levelsPct);
-    checkStudyShear(c.triaxial);
     std::error_code ec;
     checkOutputFolder(dir);
     const std::string settingsPath = dir + "/study.json";
@@ -139,29 +171,7 @@ TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& c, const std::st
     std::vector<std::string> inputs;
     if (!c.abrasionDir.empty()) abradedShapes(c.abrasionDir, c.levelsPct);  // checked before anything is written
     else if (!started || !fs::exists(abrasionDir + "/abrasion.csv", ec)) inputs = freshShapes(c.triaxial);
-
     const bool madeDir = !fs::exists(dir, ec);
-    const auto t0 = std::chrono::steady_clock::now();
-    const int levels = int(c.levelsPct.size());
-    std::vector<double> fraction(std::size_t(levels), 0.0);  // of each level done: the study's progress
-    std::mutex reportMutex;                                   // levels side by side report from their threads
-    auto report = [&](int i, const std::string& stage, double eps1, double levelFraction, double stepsPerSecond) {
-        if (!cb.progress) return;
-        std::lock_guard<std::mutex> lock(reportMutex);
-        fraction[std::size_t(i)] = levelFraction;
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        double done = 0;
-        for (double f : fraction) done += f;
-        Progress p{stage, levelName(c.levelsPct[std::size_t(i)]), done, double(levels), "levels", -1, ""};
-        if (p.done > 0.02) p.remainingSeconds = elapsed / p.done * (p.total - p.done);
-        char buf[240], rate[48] = "", left[48] = "";
-        if (stepsPerSecond > 0) std::snprintf(rate, sizeof rate, ", %.0f steps/s", stepsPerSecond);
-        if (p.remainingSeconds >= 0) std::snprintf(left, sizeof left, ", study %.0f min left", p.remainingSeconds / 60);
-        std::snprintf(buf, sizeof buf, "level %d/%d A_l %.1f %%: %s, eps1 %.3f%s%s", i + 1, levels, c.levelsPct[std::size_t(i)], stage.c_str(),
-                      eps1, rate, left);
-        p.text = buf;
-        cb.report(p);
-    };
     try {
         if (!inputs.empty()) {  // abrade the fresh set once
             AbradeFilesOptions ao;
@@ -181,51 +191,64 @@ TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& c, const std::st
         if (madeDir) fs::remove_all(dir, ec);  // nothing of a study that never started
         throw;
     }
-    const std::vector<std::string> shapes = abradedShapes(abrasionDir, c.levelsPct);
-    if (!c.triaxial.defaultedSections.empty()) lsgrain::warn(cb.warn, defaultedSectionsLine(c.triaxial, dir + "/effective_config.toml"));
+    return abradedShapes(abrasionDir, c.levelsPct);
+}
 
-    TriaxialStudyResult result;
-    result.dir = dir;
-    // One level: its run (resumed from its checkpoint where it has one), then its analysis.
-    auto runLevel = [&](std::size_t i, const std::function<bool()>& stop) {
-        const double level = c.levelsPct[i];
-        const std::string runDir = dir + "/" + levelName(level);
-        TriaxialConfig tc = c.triaxial;
-        tc.defaultedSections.clear();  // named once for the study, above
-        tc.files = shapes;
-        tc.grid = levelName(level);
-        std::error_code e;
-        const bool hasCheckpoint = fs::exists(runDir + "/checkpoint.bin", e);
-        if (!hasCheckpoint) fs::remove_all(runDir, e);  // a level stopped before its first checkpoint starts again
-        Callbacks levelCb = cb.within(levelName(level));
-        levelCb.stop = stop;
-        TriaxialSetup setup;
-        if (engine) setup.engine = engine();
-        TriaxialRun run(tc, runDir, hasCheckpoint, levelCb, setup);
-        levelCb.progress = [&](const Progress&) {
-            const TriaxialStatus& st = run.status();
-            const double f = st.stage == 0 ? 0.1 * std::min(1.0, double(st.steps) / double(tc.maxCompressionSteps))
-                                           : 0.1 + 0.9 * std::min(1.0, st.axialStrain / tc.axialStrain);
-            report(int(i), st.stage == 0 ? "compression" : "shear", st.axialStrain, f, st.stepsPerSecond);
-        };
-        try {
-            run.run(levelCb);
-        } catch (const Interrupted&) {
-            throw Interrupted("interrupted in level " + levelName(level) + " at step " + std::to_string(run.status().steps) +
-                              ": checkpoint written, resume continues the study");
-        }
-        report(int(i), "analysis", tc.axialStrain, 1.0, 0.0);
-        Callbacks analysisCb = cb.within(levelName(level));
-        analysisCb.stop = stop;
-        analyzeRun(runDir, {}, analysisCb);
-        cb.done(levelName(level));
+/// One level: its run (resumed from its checkpoint where it has one), then its analysis.
+void runStudyLevel(const TriaxialStudyConfig& c, const std::string& dir, std::size_t i, const std::vector<std::string>& shapes,
+                   const Callbacks& cb, const std::function<bool()>& stop, StudyProgress& progress,
+                   const std::function<std::shared_ptr<TriaxialEngine>()>& engine)
+{
+    const double level = c.levelsPct[i];
+    const std::string runDir = dir + "/" + levelName(level);
+    TriaxialConfig tc = c.triaxial;
+    tc.defaultedSections.clear();  // named once for the study
+    tc.files = shapes;
+    tc.grid = levelName(level);
+    std::error_code e;
+    const bool hasCheckpoint = fs::exists(runDir + "/checkpoint.bin", e);
+    if (!hasCheckpoint) fs::remove_all(runDir, e);  // a level stopped before its first checkpoint starts again
+    Callbacks levelCb = cb.within(levelName(level));
+    levelCb.stop = stop;
+    TriaxialSetup setup;
+    if (engine) setup.engine = engine();
+    TriaxialRun run(tc, runDir, hasCheckpoint, levelCb, setup);
+    levelCb.progress = [&](const Progress&) {
+        const TriaxialStatus& st = run.status();
+        const double f = st.stage == TriaxialStage::Compression ? 0.1 * std::min(1.0, double(st.steps) / double(tc.maxCompressionSteps))
+                                                                 : 0.1 + 0.9 * std::min(1.0, st.axialStrain / tc.axialStrain);
+        progress.report(i, stageWord(st.stage == TriaxialStage::Done ? TriaxialStage::Shear : st.stage), st.axialStrain, f, st.stepsPerSecond);
     };
+    try {
+        run.run(levelCb);
+    } catch (const Interrupted&) {
+        throw Interrupted("interrupted in level " + levelName(level) + " at step " + std::to_string(run.status().steps) +
+                          ": checkpoint written, resume continues the study");
+    }
+    progress.report(i, "analysis", tc.axialStrain, 1.0, 0.0);
+    Callbacks analysisCb = cb.within(levelName(level));
+    analysisCb.stop = stop;
+    analyzeRun(runDir, {}, analysisCb);
+    cb.done(levelName(level));
+}
+
+}  // namespace
+
+TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& c, const std::string& dir, bool resume, const Callbacks& cb,
+                                     const std::function<std::shared_ptr<TriaxialEngine>()>& engine)
+{
+    validateStudyLevels(c.levelsPct);
+    checkStudyShear(c.triaxial);
+    StudyProgress progress(c, cb);
+    const std::vector<std::string> shapes = prepareStudy(c, dir, resume, cb);
+    if (!c.triaxial.defaultedSections.empty()) lsgrain::warn(cb.warn, defaultedSectionsLine(c.triaxial, dir + "/effective_config.toml"));
+    auto runLevel = [&](std::size_t i, const std::function<bool()>& stop) { runStudyLevel(c, dir, i, shapes, cb, stop, progress, engine); };
     std::vector<std::size_t> pending;
     for (std::size_t i = 0; i < c.levelsPct.size(); ++i) {
         if (!levelFinished(dir + "/" + levelName(c.levelsPct[i]))) {
             pending.push_back(i);
         } else {
-            fraction[i] = 1.0;
+            progress.finished(i);
             cb.done(levelName(c.levelsPct[i]));
         }
     }
@@ -239,6 +262,8 @@ TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& c, const std::st
     } else {
         runLevelsSideBySide(pending, atOnce, cb.stop, runLevel);
     }
+    TriaxialStudyResult result;
+    result.dir = dir;
     for (double level : c.levelsPct) {
         const ShapeSetStats st = shapeSetStats(shapes, levelName(level), c.triaxial.density);
         result.rows.push_back(levelRow(level, st, c.triaxial.scale, dir + "/" + levelName(level)));

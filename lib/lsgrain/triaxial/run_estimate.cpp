@@ -107,7 +107,7 @@ void checkMemory(const TriaxialEstimate& e, const TriaxialConfig& c)
                 bytes(e.availableBytes) + " of memory is available: fewer bodies (shapes.count), nodes or a coarser resolution");
 }
 
-void checkRunFolder(const std::string& dir)
+void checkRunFolder(const std::string& dir, bool resume)
 {
     namespace fs = std::filesystem;
     if (dir.empty()) throw Error("the run folder name is empty");
@@ -115,6 +115,7 @@ void checkRunFolder(const std::string& dir)
     const fs::path p(dir);
     if (fs::exists(p, ec)) {
         if (!fs::is_directory(p, ec)) throw Error(dir + ": exists and is not a folder (the run folder)");
+        if (!resume && fs::exists(p / "checkpoint.bin", ec)) throw Error(dir + ": holds a run already (use --resume, or another folder)");
         if (::access(dir.c_str(), W_OK | X_OK) != 0) throw Error(dir + ": the run folder is not writable: " + std::strerror(errno));
         return;
     }

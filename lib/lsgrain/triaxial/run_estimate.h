@@ -40,7 +40,8 @@ std::string describe(const TriaxialEstimate& e);
 void checkMemory(const TriaxialEstimate& e, const TriaxialConfig& config);
 
 /// Throws lsgrain::Error naming `dir` when it is a file, lies under a file, or cannot be created or
-/// written (its nearest existing parent is not writable). Creates nothing.
-void checkRunFolder(const std::string& dir);
+/// written (its nearest existing parent is not writable), and, unless `resume`, when it holds a run
+/// (a checkpoint.bin). Creates nothing.
+void checkRunFolder(const std::string& dir, bool resume);
 
 }  // namespace lsgrain

@@ -7,6 +7,7 @@
 #pragma once
 #include "lsgrain/dem/servo_wall.h"
 #include "lsgrain/dem/simulation.h"
+#include "lsgrain/triaxial_stage.h"
 
 #include <string>
 
@@ -14,7 +15,8 @@ namespace lsgrain {
 
 /// How the six walls move in the coming steps.
 struct TriaxialWallControl {
-    int stage = 0;            ///< 0: all six on the servo; 1: the four lateral on it, bottom fixed, top at topSpeed
+    /// Compression: all six on the servo; Shear: the four lateral on it, bottom fixed, top at topSpeed.
+    TriaxialStage stage = TriaxialStage::Compression;
     ServoWall servo;          ///< target sigma_0 (Pa), alpha, maximum speed
     double topSpeed = 0;      ///< m/s, along the top wall's normal (stage 1)
     double friction = 0;      ///< mu between bodies

@@ -46,8 +46,9 @@ void TriaxialRun::Impl::writeRow()
     overlap = pp > 0 ? overlap / pp : 0;
     // I from the configured rate (relative to H0), and from the rate relative to the current
     // height, eps1_dot H0 / H (docs/triaxial.md "Rate and density scaling").
-    const double I = st.stage == 1 ? inertialNumber(p) : 0, Icur = st.stage == 1 && L.z() > 0 ? I * st.H0 / L.z() : 0;
-    if (st.stage == 1) {
+    const bool shear = st.stage == TriaxialStage::Shear;
+    const double I = shear ? inertialNumber(p) : 0, Icur = shear && L.z() > 0 ? I * st.H0 / L.z() : 0;
+    if (shear) {
         st.phiPeak = std::max(st.phiPeak, phi);
         st.maxInertial = std::max(st.maxInertial, I);
         if (Icur > 1e-3 && st.maxInertialCurrent <= 1e-3)  // the first row above 1e-3
@@ -55,17 +56,18 @@ void TriaxialRun::Impl::writeRow()
                  ": above 1e-3 (a lower strain_rate keeps the end quasi-static too)");
         st.maxInertialCurrent = std::max(st.maxInertialCurrent, Icur);
         if (eps1 >= kCriticalStateStrain) {
-            st.critPhi += phi, st.critE += e, st.critQP += p > 0 ? q / p : 0, ++st.critN;
-            if (core > 0) st.critECore += eCore, ++st.critNCore;
+            auto& k = st.critical;
+            k.phiDeg += phi, k.voidRatio += e, k.qOverP += p > 0 ? q / p : 0, ++k.rows;
+            if (core > 0) k.voidRatioCore += eCore, ++k.rowsWithCore;
         }
     }
     char line[640];
     std::snprintf(line, sizeof line, "%.9g,%ld,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.4g,%.6g,%.6g,%.6g,%.4g,%.3g,%.6g,%.6g,%.6g,%.3g,%.6g,%.6g,%.6g,%.4g\n",
-                  sim->time(), sim->steps(), st.stage, eps1, epsV, e, p, q, p > 0 ? q / p : 0, phi, 2.0 * pp / double(sim->bodies().size()),
+                  sim->time(), sim->steps(), stageNumber(st.stage), eps1, epsV, e, p, q, p > 0 ? q / p : 0, phi, 2.0 * pp / double(sim->bodies().size()),
                   sim->walls()[kWallPlusX].stress(), sim->walls()[kWallPlusY].stress(), sim->walls()[kWallTop].stress(), sim->kineticEnergy(), I, pb, qb, eCore,
                   Icur, L.x(), L.y(), L.z(), overlap);
     append("timeseries.csv", line);
-    const ContactSnapshot snap = contactSnapshot(*sim, L, st.stage, eps1);
+    const ContactSnapshot snap = contactSnapshot(*sim, L, stageNumber(st.stage), eps1);
     append("micro.csv", microCsvRow(snap, microMeasures(snap)));
     status.axialStrain = eps1, status.meanStress = p;
 }
@@ -90,7 +92,7 @@ void TriaxialRun::Impl::append(const std::string& name, const std::string& text)
 void TriaxialRun::Impl::snapshot()
 {
     vtk->write(*sim);
-    const ContactSnapshot snap = contactSnapshot(*sim, box(), st.stage, axialStrain());
+    const ContactSnapshot snap = contactSnapshot(*sim, box(), stageNumber(st.stage), axialStrain());
     char name[64];
     std::snprintf(name, sizeof name, "/contacts/contacts_%010ld", sim->steps());
     writeContactSnapshot(snap, dir + name + ".bin");
@@ -102,15 +104,17 @@ TriaxialResult TriaxialRun::Impl::result() const
     TriaxialResult r;
     r.particles = sim->bodies().size(), r.shapes = shapes.size(), r.d50 = d50, r.dt = sim->dt();
     r.densityScaling = c.densityScaling, r.stage = st.stage, r.steps = sim->steps(), r.time = sim->time();
-    if (st.stage >= 1) {
+    if (st.stage != TriaxialStage::Compression) {
         r.e0 = st.e0, r.coreSolidFraction = st.coreSolid;
-        for (int k = 0; k < 9; ++k) r.endCompression[std::size_t(k)] = st.endCompression[k];
+        const auto& e = st.endCompression;
+        for (std::size_t a = 0; a < 3; ++a)
+            r.endCompression[a] = e.walls[a], r.endCompression[3 + a] = e.bodies[a], r.endCompression[6 + a] = e.withWalls[a];
         r.phiPeakDeg = st.phiPeak, r.maxInertialNumber = st.maxInertial, r.maxInertialNumberCurrentHeight = st.maxInertialCurrent;
     }
-    if (st.critN > 0) {
-        const double n = double(st.critN);
-        r.criticalRows = st.critN, r.phiCDeg = st.critPhi / n, r.eC = st.critE / n, r.qOverPC = st.critQP / n;
-        if (st.critNCore == st.critN) r.eCCore = st.critECore / n;
+    if (const auto& k = st.critical; k.rows > 0) {
+        const double n = double(k.rows);
+        r.criticalRows = k.rows, r.phiCDeg = k.phiDeg / n, r.eC = k.voidRatio / n, r.qOverPC = k.qOverP / n;
+        if (k.rowsWithCore == k.rows) r.eCCore = k.voidRatioCore / n;
     }
     return r;
 }

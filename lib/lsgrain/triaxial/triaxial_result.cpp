@@ -15,7 +15,7 @@ std::string triaxialSummaryJson(const TriaxialResult& r, const std::string& conf
     j["D50_m"] = r.d50;
     j["dt_s"] = r.dt;
     j["density_scaling"] = r.densityScaling;
-    j["stage"] = r.stage == 0 ? "isotropic compression" : r.stage == 1 ? "triaxial shear" : "done";
+    j["stage"] = stageTitle(r.stage);
     j["steps"] = r.steps;
     j["time_s"] = r.time;
     if (r.compressed()) {

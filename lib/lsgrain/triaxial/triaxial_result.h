@@ -2,6 +2,8 @@
 // summary.json. SI units; angles in degrees. NaN marks a value not (yet) defined.
 // triaxialSummaryJson: the summary.json text of a result.
 #pragma once
+#include "lsgrain/triaxial_stage.h"
+
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -14,7 +16,7 @@ struct TriaxialResult {
     double d50 = 0;             ///< m
     double dt = 0;              ///< s
     double densityScaling = 1;
-    int stage = 0;              ///< 0 isotropic compression, 1 triaxial shear, 2 done
+    TriaxialStage stage = TriaxialStage::Compression;
     long steps = 0;
     double time = 0;            ///< s (simulated)
     // From the end of compression on (stage >= 1):
@@ -27,7 +29,7 @@ struct TriaxialResult {
     double phiCDeg = NAN, eC = NAN, qOverPC = NAN;
     double eCCore = NAN;        ///< only where every critical row had a core
 
-    bool compressed() const { return stage >= 1; }
+    bool compressed() const { return stage != TriaxialStage::Compression; }
     bool critical() const { return criticalRows > 0; }
 };
 

@@ -2,7 +2,7 @@
 // API (triaxial_run.h). The recorder is in triaxial_recorder.cpp, the run state's checkpoint in
 // triaxial_run_state.cpp; triaxial_run_impl.h holds what they share.
 #include "lsgrain/triaxial/triaxial_run.h"
-#include "lsgrain/dem/contact_side.h"
+#include "lsgrain/dem/box_walls.h"
 
 #include "lsgrain/error.h"
 #include "lsgrain/micro/micro_measures.h"
@@ -29,11 +29,11 @@ std::string fsMessage(const std::filesystem::filesystem_error& e, const std::str
 // The run's progress: steps in compression, eps1 against the final strain in shear.
 Progress progressOf(const TriaxialStatus& s, const TriaxialConfig& c)
 {
-    const char* stages[] = {"compression", "shear", "done"};
-    Progress p{stages[s.stage], "", s.stage == 0 ? double(s.steps) : 100.0 * s.axialStrain, s.stage == 0 ? 0.0 : 100.0 * c.axialStrain,
-               s.stage == 0 ? "steps" : "% axial strain", s.remainingSeconds, ""};
+    const bool compression = s.stage == TriaxialStage::Compression;
+    Progress p{stageWord(s.stage), "", compression ? double(s.steps) : 100.0 * s.axialStrain, compression ? 0.0 : 100.0 * c.axialStrain,
+               compression ? "steps" : "% axial strain", s.remainingSeconds, ""};
     char buf[200];
-    std::snprintf(buf, sizeof buf, "%s, step %ld, eps1 %.4f, p %.4g Pa, %.0f steps/s", s.stage == 0 ? "isotropic compression" : "triaxial shear",
+    std::snprintf(buf, sizeof buf, "%s, step %ld, eps1 %.4f, p %.4g Pa, %.0f steps/s", compression ? "isotropic compression" : "triaxial shear",
                   s.steps, s.axialStrain, s.meanStress, s.stepsPerSecond);
     p.text = buf;
     if (s.remainingSeconds >= 0) p.text += ", " + std::to_string(long(s.remainingSeconds)) + " s left";
@@ -50,13 +50,13 @@ void TriaxialRun::Impl::placeSpecimen(const std::vector<int>& which, double L)
     const TriaxialEstimate est = estimateTriaxialRun(c, shapes, which, setup.availableMemoryBytes > 0 ? setup.availableMemoryBytes : availableMemoryBytes());
     checkMemory(est, c);
     if (setup.estimate) setup.estimate(est);
-    stage = "placing " + std::to_string(which.size()) + " bodies";
+    doing = "placing " + std::to_string(which.size()) + " bodies";
     placeTriaxialSpecimen(*sim, c, shapes, which, L, [this](std::size_t placed, std::size_t total) {
         cb.checkStop("while placing the specimen: nothing written");
         cb.report({"placing", "", double(placed), double(total), "bodies", -1, ""});
     });
     setAreas();
-    stage = "computing the first forces of " + std::to_string(which.size()) + " bodies";
+    doing = "computing the first forces of " + std::to_string(which.size()) + " bodies";
     try {
         sim->computeForces();
     } catch (const Error& e) {
@@ -69,14 +69,14 @@ void TriaxialRun::Impl::build(bool resume)
 {
     // Every check that can fail comes before the first file: folder, checkpoint,
     // shapes, memory, the time step's stability and initial overlaps (computeForces).
-    checkRunFolder(dir);
+    checkRunFolder(dir, resume);
     if (!c.defaultedSections.empty()) lsgrain::warn(cb.warn, defaultedSectionsLine(c, dir + "/effective_config.toml"));
     configJson = effectiveConfigJson(c);
     const std::string cpPath = dir + "/checkpoint.bin";
     if (resume && !std::filesystem::exists(cpPath)) throw Error(cpPath + ": no checkpoint to resume from");
     std::unique_ptr<std::istream> cp;
     if (resume) cp = openTriaxialCheckpoint(cpPath, c);  // checksum and config, before use
-    stage = "loading the shape library (" + std::to_string(c.files.size()) + " files)";
+    doing = "loading the shape library (" + std::to_string(c.files.size()) + " files)";
     ShapeLibraryOptions so;
     so.grid = c.grid, so.scale = c.scale, so.density = c.density * c.densityScaling, so.nodes = c.nodes, so.resolution = c.resolution;
     so.units = parseLengthUnit(c.units);
@@ -84,7 +84,7 @@ void TriaxialRun::Impl::build(bool resume)
     shapes = loadShapeLibrary(c.files, so);
     std::vector<int> which;
     const int n = c.count > 0 ? c.count : c.copies * int(shapes.size());
-    stage = "listing " + std::to_string(n) + " bodies";
+    doing = "listing " + std::to_string(n) + " bodies";
     for (int i = 0; i < n; ++i) which.push_back(i % int(shapes.size()));
     for (int s : which) solidVolume += shapes[std::size_t(s)]->volume();
     d50 = medianDiameter(shapes, which);
@@ -97,13 +97,13 @@ void TriaxialRun::Impl::build(bool resume)
     const double L = std::cbrt(solidVolume / c.solidFraction);
     std::vector<double> times;
     if (resume) {  // bodies and walls come from the checkpoint
-        stage = "reading " + cpPath;
+        doing = "reading " + cpPath;
         times = restore(*cp);
         cp.reset();
     } else {
         placeSpecimen(which, L);
     }
-    stage = "writing the run folder";
+    doing = "writing the run folder";
     const bool created = !std::filesystem::exists(dir);
     try {
         std::error_code ec;
@@ -138,8 +138,8 @@ bool TriaxialRun::Impl::compressed() const
 {
     double ek = sim->kineticEnergy() / double(sim->bodies().size());
     if (!(ek < c.kineticRatio * c.law.kn * d50 * d50)) return false;
-    for (int k = 0; k < 6; ++k)
-        if (std::abs(sim->walls()[std::size_t(k)].stress() / c.confining - 1) > c.stressTolerance) return false;
+    for (const Wall& w : sim->walls())
+        if (std::abs(w.stress() / c.confining - 1) > c.stressTolerance) return false;
     return true;
 }
 
@@ -148,14 +148,14 @@ void TriaxialRun::Impl::startShear()
     const Eigen::Vector3d L = box();
     const Eigen::Matrix3d lw = loveWeber(false), lww = loveWeber(true);
     for (int a = 0; a < 3; ++a) {
-        st.endCompression[a] = sim->walls()[std::size_t(plusWall(a))].stress();
-        st.endCompression[3 + a] = lw(a, a), st.endCompression[6 + a] = lww(a, a);
+        auto& e = st.endCompression;
+        e.walls[a] = sim->walls()[std::size_t(plusWall(a))].stress(), e.bodies[a] = lw(a, a), e.withWalls[a] = lww(a, a);
     }
     st.e0 = L.prod() / solidVolume - 1;
     st.coreSolid = coreSolid();
-    st.H0 = L.z(), st.V0 = L.prod(), st.stage = 1, st.shearStart = sim->steps();
+    st.H0 = L.z(), st.V0 = L.prod(), st.stage = TriaxialStage::Shear, st.shearStart = sim->steps();
     sim->setFriction(c.friction);
-    for (int k = 0; k < 6; ++k) sim->wall(k).friction = c.wallFriction;
+    for (int k = 0; k < kBoxWalls; ++k) sim->wall(k).friction = c.wallFriction;
     if (setup.engine) setup.engine->control(wallControl());
     snapshot();
     writeSummary();
@@ -174,7 +174,7 @@ TriaxialRun::TriaxialRun(const TriaxialConfig& config, std::string dir, bool res
     } catch (const std::filesystem::filesystem_error& e) {  // an Error naming the path, not "internal error"
         throw Error(fsMessage(e, m_->dir));
     } catch (const std::bad_alloc&) {
-        throw Error(m_->dir + ": out of memory while " + m_->stage + " (fewer bodies, nodes or a coarser resolution)");
+        throw Error(m_->dir + ": out of memory while " + m_->doing + " (fewer bodies, nodes or a coarser resolution)");
     }
     m_->status.stage = m_->st.stage, m_->status.steps = m_->sim->steps();
 }
@@ -211,7 +211,7 @@ void TriaxialRun::Impl::reportProgress(std::chrono::steady_clock::time_point t0,
     status.stage = st.stage, status.steps = n, status.stepsPerSecond = wall > 0 ? double(n - s0) / wall : 0;
     const double eps1 = axialStrain();
     status.axialStrain = eps1;
-    status.remainingSeconds = st.stage == 1 && status.stepsPerSecond > 0 ? (c.axialStrain - eps1) / (c.strainRate * sim->dt()) / status.stepsPerSecond : -1;
+    status.remainingSeconds = st.stage == TriaxialStage::Shear && status.stepsPerSecond > 0 ? (c.axialStrain - eps1) / (c.strainRate * sim->dt()) / status.stepsPerSecond : -1;
     cb.report(progressOf(status, c));
 }
 
@@ -220,7 +220,8 @@ TriaxialWallControl TriaxialRun::Impl::wallControl() const
     TriaxialWallControl w;
     w.stage = st.stage, w.servo = servo;
     w.topSpeed = c.strainRate * st.H0;
-    w.friction = st.stage == 0 ? 0.0 : c.friction, w.wallFriction = st.stage == 0 ? 0.0 : c.wallFriction;
+    const bool compression = st.stage == TriaxialStage::Compression;
+    w.friction = compression ? 0.0 : c.friction, w.wallFriction = compression ? 0.0 : c.wallFriction;
     return w;
 }
 
@@ -233,12 +234,12 @@ void TriaxialRun::runSteps()
     }
     const auto t0 = std::chrono::steady_clock::now();
     const long s0 = m.sim->steps();
-    while (m.st.stage < 2) {
+    while (m.st.stage != TriaxialStage::Done) {
         m.stopIfAsked();
         Simulation& sim = *m.sim;
         const double dt = sim.dt();  // set when the forces were first computed
-        if (m.st.stage == 0) {
-            for (int k = 0; k < 6; ++k) m.servo.control(sim.wall(k), dt);
+        if (m.st.stage == TriaxialStage::Compression) {
+            for (int k = 0; k < kBoxWalls; ++k) m.servo.control(sim.wall(k), dt);
         } else {
             for (int k = kWallMinusX; k <= kWallPlusY; ++k) m.servo.control(sim.wall(k), dt);  // lateral: sigma_0
             sim.wall(kWallBottom).velocity.setZero();
@@ -251,21 +252,21 @@ void TriaxialRun::runSteps()
         // Bodies with every contact snapshot, so the force chains analyze draws from them always have
         // their bodies at the same time in ParaView.
         if ((m.c.vtkEvery > 0 && n % m.c.vtkEvery == 0) || (m.c.contactsEvery > 0 && n % m.c.contactsEvery == 0)) m.snapshot();
-        if (m.st.stage == 0 && n % 100 == 0 && m.compressed()) {
+        if (m.st.stage == TriaxialStage::Compression && n % 100 == 0 && m.compressed()) {
             m.writeRow();
             m.startShear();
-        } else if (m.st.stage == 0 && n >= m.c.maxCompressionSteps) {
+        } else if (m.st.stage == TriaxialStage::Compression && n >= m.c.maxCompressionSteps) {
             throw Error("isotropic compression did not settle in " + std::to_string(n) + " steps (isotropic.max_steps)");
-        } else if (m.st.stage == 1 && (m.st.H0 - m.box().z()) / m.st.H0 >= m.c.axialStrain) {
+        } else if (m.st.stage == TriaxialStage::Shear && m.axialStrain() >= m.c.axialStrain) {
             m.writeRow();
             m.snapshot();
-            m.st.stage = 2;
+            m.st.stage = TriaxialStage::Done;
         }
-        if (n % m.c.checkpointEvery == 0 || m.st.stage == 2) m.checkpoint();
+        if (n % m.c.checkpointEvery == 0 || m.st.stage == TriaxialStage::Done) m.checkpoint();
         m.status.stage = m.st.stage, m.status.steps = n;
         if (m.cb.progress && n % 100 == 0) m.reportProgress(t0, s0);
     }
-    m.status.stage = 2;
+    m.status.stage = TriaxialStage::Done;
     m.writeSummary();
 }
 
@@ -278,14 +279,14 @@ void TriaxialRun::runEngineSteps()
     const auto t0 = std::chrono::steady_clock::now();
     const long s0 = m.sim->steps();
     auto due = [](long n, long every) { return every > 0 && n % every == 0; };
-    while (m.st.stage < 2) {
+    while (m.st.stage != TriaxialStage::Done) {
         m.stopIfAsked();
         Simulation& sim = *m.sim;
         const long n0 = sim.steps();
         long chunk = 100 - n0 % 100;
         for (long every : {m.c.outputEvery, m.c.vtkEvery, m.c.contactsEvery, m.c.checkpointEvery})
             if (every > 0) chunk = std::min(chunk, every - n0 % every);
-        if (m.st.stage == 1) {  // the top wall moves at a constant speed: steps to the final strain
+        if (m.st.stage == TriaxialStage::Shear) {  // the top wall moves at a constant speed: steps to the final strain
             const double left = m.c.axialStrain * m.st.H0 - (m.st.H0 - m.box().z());
             chunk = std::max(1L, std::min(chunk, long(std::ceil(left / (m.c.strainRate * m.st.H0 * sim.dt()))) ));
         }
@@ -301,23 +302,23 @@ void TriaxialRun::runEngineSteps()
         copy(withContacts);
         if (due(n, m.c.outputEvery)) m.writeRow();
         if (due(n, m.c.vtkEvery) || due(n, m.c.contactsEvery)) m.snapshot();
-        if (m.st.stage == 0 && n % 100 == 0 && m.compressed()) {
+        if (m.st.stage == TriaxialStage::Compression && n % 100 == 0 && m.compressed()) {
             if (!withContacts) copy(true);
             m.writeRow();
             m.startShear();
-        } else if (m.st.stage == 0 && n >= m.c.maxCompressionSteps) {
+        } else if (m.st.stage == TriaxialStage::Compression && n >= m.c.maxCompressionSteps) {
             throw Error("isotropic compression did not settle in " + std::to_string(n) + " steps (isotropic.max_steps)");
-        } else if (m.st.stage == 1 && (m.st.H0 - m.box().z()) / m.st.H0 >= m.c.axialStrain) {
+        } else if (m.st.stage == TriaxialStage::Shear && m.axialStrain() >= m.c.axialStrain) {
             if (!withContacts) copy(true);
             m.writeRow();
             m.snapshot();
-            m.st.stage = 2;
+            m.st.stage = TriaxialStage::Done;
         }
-        if (due(n, m.c.checkpointEvery) || m.st.stage == 2) m.checkpoint();
+        if (due(n, m.c.checkpointEvery) || m.st.stage == TriaxialStage::Done) m.checkpoint();
         m.status.stage = m.st.stage, m.status.steps = n;
         if (m.cb.progress && n % 100 == 0) m.reportProgress(t0, s0);
     }
-    m.status.stage = 2;
+    m.status.stage = TriaxialStage::Done;
     m.writeSummary();
 }
 

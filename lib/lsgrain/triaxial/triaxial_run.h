@@ -17,6 +17,7 @@
 #include "lsgrain/triaxial/triaxial_engine.h"
 #include "lsgrain/triaxial/triaxial_config.h"
 #include "lsgrain/triaxial/triaxial_result.h"
+#include "lsgrain/triaxial_stage.h"
 
 #include <functional>
 #include <memory>
@@ -25,7 +26,7 @@
 namespace lsgrain {
 
 struct TriaxialStatus {
-    int stage = 0;              ///< 0 compression, 1 shear, 2 done
+    TriaxialStage stage = TriaxialStage::Compression;
     long steps = 0;
     double axialStrain = 0;     ///< epsilon_1
     double meanStress = 0;      ///< p, Pa (Love-Weber, Eq. 7)

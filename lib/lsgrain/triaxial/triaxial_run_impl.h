@@ -3,6 +3,7 @@
 // triaxial_run.cpp, the recorder (timeseries.csv, micro.csv, snapshots, summary.json) in
 // triaxial_recorder.cpp, and the checkpoint of the run state in triaxial_run_state.cpp.
 #pragma once
+#include "lsgrain/dem/box_walls.h"
 #include "lsgrain/dem/core_solid_fraction.h"
 #include "lsgrain/dem/love_weber.h"
 #include "lsgrain/dem/servo_wall.h"
@@ -22,10 +23,22 @@ namespace lsgrain {
 
 /// Run state beside the simulation's (saved in the checkpoint field by field).
 struct RunState {
-    int stage = 0;
-    double H0 = 0, V0 = 0, e0 = 0, phiPeak = 0, critPhi = 0, critE = 0, critQP = 0, maxInertial = 0, maxInertialCurrent = 0, coreSolid = 0, critECore = 0;
-    long critN = 0, critNCore = 0, shearStart = 0;
-    double endCompression[9] = {};  // walls xx yy zz, Love-Weber (Eq. 7) xx yy zz, with walls xx yy zz (Pa)
+    TriaxialStage stage = TriaxialStage::Compression;
+    double H0 = 0, V0 = 0;       ///< box height and volume at the end of compression (m, m^3)
+    double e0 = 0, phiPeak = 0;  ///< void ratio then; peak phi_mob in shear (deg)
+    double maxInertial = 0, maxInertialCurrent = 0;  ///< largest I in shear, with H0 and with the current height
+    double coreSolid = 0;        ///< core solid fraction at the end of compression
+    long shearStart = 0;         ///< the step shear began
+    /// Sums over the rows at eps1 >= kCriticalStateStrain (their means are the critical state).
+    struct CriticalSums {
+        double phiDeg = 0, voidRatio = 0, qOverP = 0, voidRatioCore = 0;
+        long rows = 0, rowsWithCore = 0;
+    } critical;
+    /// Stress diagonals xx yy zz at the end of compression (Pa): on the walls, Love-Weber of the
+    /// body contacts (Eq. 7), and with the wall contacts too.
+    struct EndOfCompression {
+        double walls[3] = {}, bodies[3] = {}, withWalls[3] = {};
+    } endCompression;
 };
 
 /// The timeseries.csv header (triaxial_recorder.cpp).
@@ -43,16 +56,12 @@ struct TriaxialRun::Impl {
     double solidVolume = 0, d50 = 0, density = 0;
     Callbacks cb;  // the set-up's, then the running run()'s
     TriaxialSetup setup;
-    std::string stage;  // what the set-up is doing, for an out-of-memory message
+    std::string doing;  // what the set-up is doing, for an out-of-memory message
     std::string configJson;  // the effective config (effective_config.h), for summary.json
     OutputLedger ledger;     // what the run has written, for its checkpoints
 
     const Shape& shape(int i) const { return *shapes[std::size_t(i)]; }
-    Eigen::Vector3d box() const
-    {
-        const auto& w = sim->walls();
-        return {w[1].point.x() - w[0].point.x(), w[3].point.y() - w[2].point.y(), w[5].point.z() - w[4].point.z()};
-    }
+    Eigen::Vector3d box() const { return boxSize(sim->walls()); }
     Eigen::Matrix3d loveWeber(bool walls) const
     {
         const Eigen::Vector3d L = box();
@@ -61,13 +70,12 @@ struct TriaxialRun::Impl {
     void setAreas()
     {
         const Eigen::Vector3d L = box();
-        for (int k = 0; k < 6; ++k) sim->wall(k).area = L[(k / 2 + 1) % 3] * L[(k / 2 + 2) % 3];
+        for (int k = 0; k < kBoxWalls; ++k) sim->wall(k).area = boxFaceArea(L, k);
     }
     /// Solid fraction more than D50 inside every wall (dem/core_solid_fraction.h).
     double coreSolid() const
     {
-        const auto& w = sim->walls();
-        return coreSolidFraction(*sim, Eigen::Vector3d(w[0].point.x(), w[2].point.y(), w[4].point.z()), box(), d50);
+        return coreSolidFraction(*sim, boxCorner(sim->walls()), box(), d50);
     }
     double inertialNumber(double p) const { return p > 0 ? c.strainRate * d50 * std::sqrt(density / p) : 0; }
 
@@ -89,7 +97,7 @@ struct TriaxialRun::Impl {
     TriaxialWallControl wallControl() const;  // for an engine (triaxial_engine.h)
     void stopIfAsked();                         // a stop: checkpoint, then Interrupted
     void reportProgress(std::chrono::steady_clock::time_point t0, long steps0);
-    double axialStrain() const { return st.stage >= 1 && st.H0 > 0 ? (st.H0 - box().z()) / st.H0 : 0; }
+    double axialStrain() const { return st.stage != TriaxialStage::Compression && st.H0 > 0 ? (st.H0 - box().z()) / st.H0 : 0; }
 };
 
 }  // namespace lsgrain

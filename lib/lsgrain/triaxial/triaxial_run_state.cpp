@@ -12,6 +12,8 @@ namespace lsgrain {
 
 namespace {
 
+static_assert(sizeof(TriaxialStage) == 4, "the checkpoint stores the stage as a 4-byte int");
+
 // RunState field by field (its padding would carry whatever memory held).
 template <class T>
 void putField(std::ostream& f, const T& v)
@@ -30,9 +32,13 @@ void getField(std::istream& f, T& v)
 template <class S, class F>
 void runStateFields(S& s, F&& f)
 {
-    f(s.stage), f(s.H0), f(s.V0), f(s.e0), f(s.phiPeak), f(s.critPhi), f(s.critE), f(s.critQP), f(s.maxInertial), f(s.maxInertialCurrent);
-    f(s.coreSolid), f(s.critECore), f(s.critN), f(s.critNCore), f(s.shearStart);
-    for (auto& x : s.endCompression) f(x);
+    // The order of format lsgtri04 (the stage as a 4-byte int).
+    auto& k = s.critical;
+    auto& e = s.endCompression;
+    f(s.stage), f(s.H0), f(s.V0), f(s.e0), f(s.phiPeak), f(k.phiDeg), f(k.voidRatio), f(k.qOverP), f(s.maxInertial), f(s.maxInertialCurrent);
+    f(s.coreSolid), f(k.voidRatioCore), f(k.rows), f(k.rowsWithCore), f(s.shearStart);
+    for (auto* a : {&e.walls, &e.bodies, &e.withWalls})
+        for (auto& x : *a) f(x);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "lsgrain/triaxial/triaxial_specimen.h"
 
+#include "lsgrain/dem/box_walls.h"
 #include "lsgrain/dem/specimen.h"
 #include "lsgrain/error.h"
 
@@ -19,7 +20,7 @@ void placeTriaxialSpecimen(Simulation& sim, const TriaxialConfig& c, const std::
                     num(c.solidFraction) + ")");
     }
     for (const Body& b : bodies) sim.addBody(b);
-    for (int a = 0; a < 3; ++a)
+    for (int a = 0; a < 3; ++a)  // in BoxWall's order: minusWall(a), plusWall(a)
         for (const double s : {-1.0, 1.0}) {
             Wall w;
             w.normal = -s * Eigen::Vector3d::Unit(a);
