@@ -55,6 +55,9 @@ add_library(lsgrain
   lsgrain/dem/shape.cpp
   lsgrain/dem/rigid_body.cpp
   lsgrain/dem/broad_phase.cpp
+  lsgrain/dem/periodic_cell.cpp
+  lsgrain/dem/periodic_broad_phase.cpp
+  lsgrain/dem/cell_servo.cpp
   lsgrain/dem/contact_geometry.cpp
   lsgrain/dem/contact_law.cpp
   lsgrain/dem/pair_contact.cpp
@@ -91,6 +94,7 @@ add_library(lsgrain
   lsgrain/bench/abrasion_bench.cpp
   lsgrain/bench/asperity_bench.cpp
   lsgrain/bench/wall_compression.cpp
+  lsgrain/bench/boundary_cost.cpp
   lsgrain/io/input_file.cpp
   lsgrain/levelset/widen_band.cpp
   lsgrain/clumps/interior_distance.cpp

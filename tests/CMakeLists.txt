@@ -26,11 +26,13 @@ add_executable(lsgrain_tests
   test_dem_simulation.cpp
   test_dem_vtk.cpp
   test_dem_boundary.cpp
+  test_dem_periodic.cpp
   test_triaxial.cpp
   test_triaxial_shapes.cpp
   test_triaxial_errors.cpp
   test_triaxial_keys.cpp
   test_triaxial_outputs.cpp
+  test_triaxial_periodic.cpp
   test_micro.cpp
   test_fuzz_regressions.cpp
   test_reliability.cpp
@@ -71,6 +73,9 @@ add_test(NAME cli.study_triaxial_plots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/
 set_tests_properties(cli.errors cli.vdb_readers cli.meshlab_apss cli.study cli.study_triaxial_plots PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 add_test(NAME cli.errors_triaxial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors_triaxial.sh $<TARGET_FILE:lsgrain_cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_errors_triaxial)
 set_tests_properties(cli.errors_triaxial PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
+add_test(NAME cli.triaxial_periodic COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/triaxial_periodic.sh $<TARGET_FILE:lsgrain_cli>
+         ${CMAKE_CURRENT_BINARY_DIR}/cli_triaxial_periodic $<$<TARGET_EXISTS:lsgrain_liggghts_driver>:$<TARGET_FILE:lsgrain_liggghts_driver>>)
+set_tests_properties(cli.triaxial_periodic PROPERTIES LABELS cli TIMEOUT 900)
 # lsgrain export clumps: errors and determinism; LIGGGHTS and YADE open the clumps (skipped where absent).
 foreach(mode errors liggghts yade)
   add_test(NAME cli.export_clumps_${mode} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/export_clumps.sh ${mode} $<TARGET_FILE:lsgrain_cli>

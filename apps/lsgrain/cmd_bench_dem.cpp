@@ -1,10 +1,13 @@
 // lsgrain bench dem: LS-DEM step cost on the dense superellipsoid packings of
 // ../shared/bench/yade/states, with YADE's own LS-DEM run on the same packing and protocol in the
-// same invocation when `yade` is installed (the experiment: bench/wall_compression.h).
+// same invocation when `yade` is installed (the experiment: bench/wall_compression.h);
+// lsgrain bench boundary: a periodic cell's step cost against walls on one config (bench/boundary_cost.h).
 #include "commands.h"
 #include "terminal.h"
 
+#include "lsgrain/bench/boundary_cost.h"
 #include "lsgrain/bench/wall_compression.h"
+#include "lsgrain/triaxial/triaxial_config.h"
 
 #include <cstdio>
 #include <tbb/global_control.h>
@@ -59,10 +62,36 @@ void benchDem(const Options& o)
                 r.stateKbPerBody);
 }
 
+void benchBoundary(const std::string& config, long skip, long steps, int threads, const std::string& scratch)
+{
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+    const BoundaryCost b = boundaryCost(readTriaxialConfig(config), skip, steps, scratch);
+    for (const auto& [name, r] : {std::pair<const char*, const BoundaryCostRun&>{"walls", b.walls}, {"periodic", b.periodic}})
+        std::printf("%-8s %ld steps in %.2f s: %.0f particle-steps/s, %.2f contacts per body, %.0f node samples and %.0f node-list builds in the last step\n",
+                    name, r.steps, r.seconds, r.particleStepsPerS, r.contactsPerBody, r.samplesPerStep, r.buildsPerStep);
+    std::printf("RESULT bench boundary threads=%d periodic/walls cost per particle-step = %.2fx (target <= 1.15x)\n", threads, b.ratio());
+}
+
 }  // namespace
 
 void addDemBench(CLI::App& bench)
 {
+    {
+        struct Args {
+            std::string config, scratch = "bench_boundary";
+            long skip = 6000, steps = 3000;
+            int threads = 1;
+        };
+        auto a = std::make_shared<Args>();
+        auto* cmd = bench.add_subcommand("boundary", "a periodic cell's LS-DEM step cost against six servo walls, one triaxial config");
+        cmd->add_option("config", a->config, "triaxial TOML (docs/examples/triaxial_small.toml)")->required();
+        cmd->add_option("--steps", a->steps, "compression steps timed per boundary")->check(CLI::Range(10L, 10000000L))->capture_default_str();
+        cmd->add_option("--skip", a->skip, "untimed steps first (the loose packing's start)")->check(CLI::Range(0L, 100000000L))->capture_default_str();
+        cmd->add_option("--threads", a->threads, "threads")->check(CLI::Range(1, 256))->capture_default_str();
+        cmd->add_option("--scratch", a->scratch, "folder for the two runs (removed after)")->capture_default_str();
+        cmd->callback([a] { benchBoundary(a->config, a->skip, a->steps, a->threads, a->scratch); });
+    }
+
     auto o = std::make_shared<Options>();
     WallCompressionOptions& b = o->bench;
     auto* cmd = bench.add_subcommand("dem", "LS-DEM step cost on the YADE benchmark packings vs YADE's LS-DEM (when installed)");

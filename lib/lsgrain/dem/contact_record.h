@@ -16,6 +16,9 @@ struct ContactRecord {
     int nodes = 0;                 ///< penetrating nodes (both directions)
     int nodesA = 0;                ///< of them, a's nodes inside b
     bool sliding = false;
+    /// m: where b's image lies from b in a periodic cell (dem/periodic_cell.h): a touches the
+    /// body at bodies[b].x + shift; zero inside the cell and for walls.
+    Eigen::Vector3d shift = Eigen::Vector3d::Zero();
     bool withWall() const { return isWallSide(b); }
     int wall() const { return wallOfSide(b); }  ///< when withWall()
 };

@@ -12,7 +12,7 @@ Eigen::Matrix3d loveWeberStress(const std::vector<ContactRecord>& contacts, cons
     for (const ContactRecord& c : contacts) {
         const Eigen::Vector3d f = c.fn + c.ft, xa = bodies[std::size_t(c.a)].x;
         if (!c.withWall())
-            s += f * (xa - bodies[std::size_t(c.b)].x).transpose();
+            s += f * (xa - (bodies[std::size_t(c.b)].x + c.shift)).transpose();  // b's image in a periodic cell
         else if (walls)
             s += f * (xa - c.point).transpose();
     }

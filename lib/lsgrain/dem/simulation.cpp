@@ -3,6 +3,7 @@
 
 #include "lsgrain/error.h"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <tbb/parallel_for.h>
@@ -13,6 +14,16 @@ namespace {
 bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
 
 std::string bodyName(int b) { return isWallSide(b) ? "wall " + std::to_string(wallOfSide(b)) : "body " + std::to_string(b); }
+
+// Moves x into the cell by whole cells, counting them in k (x + H k stays the same point).
+void wrapInto(const PeriodicCell& cell, const Eigen::Matrix3d& Hinv, Eigen::Vector3d& x, Eigen::Vector3i& k)
+{
+    const Eigen::Vector3d s = Hinv * (x - cell.origin);
+    const Eigen::Vector3i f(int(std::floor(s.x())), int(std::floor(s.y())), int(std::floor(s.z())));
+    if (f.isZero()) return;
+    x -= cell.H * f.cast<double>();
+    k += f;
+}
 
 }  // namespace
 
@@ -42,6 +53,8 @@ int Simulation::addBody(const Body& b)
     if (!finite(b.x) || !finite(b.v) || !finite(b.w) || !b.q.coeffs().allFinite() || std::abs(b.q.norm() - 1) > 1e-6)
         throw Error("simulation: body " + std::to_string(bodies_.size()) + " has a non-finite state or a non-unit quaternion");
     bodies_.push_back(b);
+    images_.push_back(Eigen::Vector3i::Zero());
+    if (periodic_) wrapInto(cell_, cell_.H.inverse(), bodies_.back().x, images_.back());
     forcesValid_ = false;
     return int(bodies_.size()) - 1;
 }
@@ -51,9 +64,45 @@ int Simulation::addWall(const Wall& w)
     if (!finite(w.point) || !finite(w.velocity) || !finite(w.normal) || std::abs(w.normal.norm() - 1) > 1e-9)
         throw Error("simulation: wall " + std::to_string(walls_.size()) + " needs a finite point, velocity and unit normal");
     if (!(w.friction >= 0 && std::isfinite(w.friction))) throw Error("simulation: wall friction must be >= 0");
+    if (periodic_) throw Error("simulation: a periodic cell has no walls");
     walls_.push_back(w);
     forcesValid_ = false;
     return int(walls_.size()) - 1;
+}
+
+void Simulation::setPeriodicCell(const PeriodicCell& cell)
+{
+    if (started_) throw Error("simulation: the periodic cell must be set before the first step");
+    if (!walls_.empty()) throw Error("simulation: a periodic cell has no walls (" + std::to_string(walls_.size()) + " added)");
+    cell.validate();
+    cell_ = cell, periodic_ = true;
+    const Eigen::Matrix3d Hinv = cell_.H.inverse();
+    images_.assign(bodies_.size(), Eigen::Vector3i::Zero());
+    for (std::size_t i = 0; i < bodies_.size(); ++i) wrapInto(cell_, Hinv, bodies_[i].x, images_[i]);
+    forcesValid_ = false;
+}
+
+void Simulation::setVelocityGradient(const Eigen::Matrix3d& L)
+{
+    if (!periodic_) throw Error("simulation: a velocity gradient needs a periodic cell");
+    if (!L.allFinite()) throw Error("simulation: the velocity gradient must be finite (1/s)");
+    cell_.velocityGradient = L;
+}
+
+void Simulation::deformCell()
+{
+    // About the centre: the mean flow moves bodies least there, and the node lists' motion check
+    // (dem/pair_contact.h) sees absolute motion.
+    const bool flow = !cell_.velocityGradient.isZero();
+    const Eigen::Matrix3d M = cell_.stepMap(dt_);
+    const Eigen::Vector3d c = cell_.centre();
+    if (flow) cell_.deform(M);
+    const Eigen::Matrix3d Hinv = cell_.H.inverse();
+    for (std::size_t i = 0; i < bodies_.size(); ++i) {
+        Eigen::Vector3d& x = bodies_[i].x;
+        if (flow) x = c + M * (x - c);
+        wrapInto(cell_, Hinv, x, images_[i]);
+    }
 }
 
 void Simulation::validateStart()
@@ -79,6 +128,12 @@ void Simulation::validateStart()
                     " s of one contact (2/omega, omega^2 = k (1/m + r^2/I_min))");
     broad_ = BroadPhase(o_.skin > 0 ? o_.skin : 0.1 * rMin);
     margin_ = o_.nodeMargin > 0 ? o_.nodeMargin : dxMin;
+    if (periodic_) {
+        pbroad_ = PeriodicBroadPhase(broad_.skin());
+        double rMax = 0;
+        for (const Body& b : bodies_) rMax = std::max(rMax, shape(b.shape).boundingRadius());
+        checkMinimumImage(cell_, rMax, broad_.skin());
+    }
     started_ = true;
 }
 
@@ -92,23 +147,30 @@ void Simulation::updateContactList()
     bool wallsMoved = wallPoint0_.size() != walls_.size();
     for (std::size_t w = 0; w < walls_.size() && !wallsMoved; ++w)
         wallsMoved = std::abs(walls_[w].normal.dot(walls_[w].point - wallPoint0_[w])) > 0.5 * skin || walls_[w].normal != wallNormal0_[w];
-    if (!broad_.update(x, r, wallsMoved || contacts_.empty())) return;
-    wallPoint0_.clear(), wallNormal0_.clear();
-    for (const Wall& w : walls_) wallPoint0_.push_back(w.point), wallNormal0_.push_back(w.normal);
-    std::vector<std::pair<int, int>> keys = broad_.pairs();
-    for (int i = 0; i < int(bodies_.size()); ++i)
-        for (int w = 0; w < int(walls_.size()); ++w)
-            if (walls_[std::size_t(w)].normal.dot(x[std::size_t(i)] - walls_[std::size_t(w)].point) < r[std::size_t(i)] + skin)
-                keys.emplace_back(i, wallSide(w));
-    std::sort(keys.begin(), keys.end());
+    std::vector<PeriodicPair> keys;
+    if (periodic_) {
+        if (!pbroad_.update(x, images_, r, cell_, contacts_.empty())) return;
+        keys = pbroad_.pairs();
+    } else {
+        if (!broad_.update(x, r, wallsMoved || contacts_.empty())) return;
+        wallPoint0_.clear(), wallNormal0_.clear();
+        for (const Wall& w : walls_) wallPoint0_.push_back(w.point), wallNormal0_.push_back(w.normal);
+        for (const auto& [i, j] : broad_.pairs()) keys.push_back({i, j, Eigen::Vector3i::Zero()});
+        for (int i = 0; i < int(bodies_.size()); ++i)
+            for (int w = 0; w < int(walls_.size()); ++w)
+                if (walls_[std::size_t(w)].normal.dot(x[std::size_t(i)] - walls_[std::size_t(w)].point) < r[std::size_t(i)] + skin)
+                    keys.push_back({i, wallSide(w), Eigen::Vector3i::Zero()});
+        std::sort(keys.begin(), keys.end());
+    }
     std::vector<Contact> next(keys.size());
     std::size_t old = 0;
+    auto keyOf = [](const Contact& c) { return PeriodicPair{c.a, c.b, c.n}; };
     for (std::size_t k = 0; k < keys.size(); ++k) {  // both lists sorted: carry histories and node lists over
-        while (old < contacts_.size() && std::make_pair(contacts_[old].a, contacts_[old].b) < keys[k]) ++old;
-        if (old < contacts_.size() && contacts_[old].a == keys[k].first && contacts_[old].b == keys[k].second)
+        while (old < contacts_.size() && keyOf(contacts_[old]) < keys[k]) ++old;
+        if (old < contacts_.size() && keyOf(contacts_[old]) == keys[k])
             next[k] = std::move(contacts_[old]);
         else
-            next[k].a = keys[k].first, next[k].b = keys[k].second;
+            next[k].a = keys[k].i, next[k].b = keys[k].j, next[k].n = keys[k].n;
     }
     contacts_ = std::move(next);
 }
@@ -116,6 +178,18 @@ void Simulation::updateContactList()
 void Simulation::evaluate(Contact& c, double dt) const
 {
     const Body& A = bodies_[std::size_t(c.a)];
+    if (periodic_) {  // b's image that a meets, both with their total velocity (fluctuation + mean flow)
+        const std::size_t ia = std::size_t(c.a), ib = std::size_t(c.b);
+        Body a = A, b = bodies_[ib];
+        c.shift = cell_.H * (c.n - images_[ia] + images_[ib]).cast<double>();
+        b.x += c.shift;
+        a.v += cell_.flow(a.x), b.v += cell_.flow(b.x);
+        Pose pb = poses_[ib];
+        pb.x = b.x;
+        c.eval = evaluateBodyPair(shape(a.shape), a, poses_[ia], shape(b.shape), b, pb, *law_, PairContactOptions{margin_, o_.bothDirections, o_.friction},
+                                  dt, c, c.history);
+        return;
+    }
     if (!isWallSide(c.b)) {
         const Body& B = bodies_[std::size_t(c.b)];
         c.eval = evaluateBodyPair(shape(A.shape), A, poses_[std::size_t(c.a)], shape(B.shape), B, poses_[std::size_t(c.b)], *law_,
@@ -154,6 +228,7 @@ void Simulation::forces(double dt)
     samples_ = 0;
     nodeListBuilds_ = 0;
     pairs_ = long(contacts_.size());
+    modulus_.setZero();
     for (const Contact& c : contacts_) {
         samples_ += c.eval.samples;
         nodeListBuilds_ += c.eval.rebuilds;
@@ -169,7 +244,9 @@ void Simulation::forces(double dt)
                         " (limit " + num(limit) + " m)");
         const ContactForce& f = c.eval.force;
         const bool wall = isWallSide(c.b);
-        const ContactLoads l = contactLoads(c.eval, bodies_[std::size_t(c.a)].x, bodies_[std::size_t(wall ? c.a : c.b)].x);
+        const Eigen::Vector3d& x0b = bodies_[std::size_t(wall ? c.a : c.b)].x;
+        const Eigen::Vector3d xb = periodic_ ? Eigen::Vector3d(x0b + c.shift) : x0b;  // b's image in a periodic cell
+        const ContactLoads l = contactLoads(c.eval, bodies_[std::size_t(c.a)].x, xb);
         F_[std::size_t(c.a)] += l.force;
         T_[std::size_t(c.a)] += l.torqueA;
         stiffness_[std::size_t(c.a)] += f.stiffness;
@@ -185,7 +262,13 @@ void Simulation::forces(double dt)
         }
         elastic_ += f.energy;
         records_.push_back(contactRecord(c.a, c.b, c.eval, c.history.sliding));
+        records_.back().shift = c.shift;
+        if (periodic_) {
+            const Eigen::Vector3d n = records_.back().normal, ell = bodies_[std::size_t(c.a)].x - xb;
+            modulus_ += f.stiffness * n.cwiseProduct(n).cwiseProduct(ell).cwiseProduct(ell);
+        }
     }
+    if (periodic_) modulus_ /= cell_.volume();
     for (std::size_t i = 0; i < bodies_.size(); ++i) {  // a contact too stiff for dt would blow up
         const Shape& s = shape(bodies_[i].shape);
         const double r = s.boundingRadius(), w2 = stiffness_[i] * (1 / s.mass() + r * r / s.principalInertia().minCoeff());
@@ -216,6 +299,7 @@ void Simulation::step()
         for (std::size_t i = r.begin(); i < r.end(); ++i) drift(bodies_[i], shape(bodies_[i].shape).principalInertia(), dt_);
     });
     for (Wall& w : walls_) w.point += w.velocity * dt_;
+    if (periodic_) deformCell();
     time_ += dt_;
     ++steps_;
     forces(dt_);
@@ -230,6 +314,7 @@ void Simulation::run(long n)
 void Simulation::adoptState(const std::vector<Body>& bodies, const std::vector<Wall>& walls, std::vector<ContactRecord> contacts, long steps,
                             double time, double elasticEnergy)
 {
+    if (periodic_) throw Error("simulation: a periodic cell runs on this engine only (no adopted state)");
     if (bodies.size() != bodies_.size() || walls.size() != walls_.size())
         throw Error("simulation: adopted state has " + std::to_string(bodies.size()) + " bodies and " + std::to_string(walls.size()) +
                     " walls, this simulation " + std::to_string(bodies_.size()) + " and " + std::to_string(walls_.size()));

@@ -2,7 +2,9 @@
 // walls are planes under external control; a ContactLaw gives the forces. One step() is velocity
 // Verlet (dem/rigid_body.h): half kick, drift, forces at the new positions, half kick. Forces are
 // computed per contact in parallel (TBB; dem/pair_contact.h, the same code LIGGGHTS runs) and summed onto bodies serially in the contact list's
-// fixed order, so trajectories are bit-identical whatever the thread count.
+// fixed order, so trajectories are bit-identical whatever the thread count. In a periodic cell
+// (setPeriodicCell) bodies meet their neighbours' images across the faces and follow the cell's
+// homogeneous deformation.
 // Units: SI (m, s, kg, N, J).
 #pragma once
 #include "lsgrain/dem/broad_phase.h"
@@ -10,6 +12,8 @@
 #include "lsgrain/dem/contact_record.h"
 #include "lsgrain/dem/contact_side.h"
 #include "lsgrain/dem/pair_contact.h"
+#include "lsgrain/dem/periodic_broad_phase.h"
+#include "lsgrain/dem/periodic_cell.h"
 #include "lsgrain/dem/rigid_body.h"
 #include "lsgrain/dem/shape.h"
 #include "lsgrain/dem/wall.h"
@@ -77,6 +81,23 @@ public:
     long nodeListBuilds() const { return nodeListBuilds_; } ///< contacts whose node lists were rebuilt, last pass
     std::size_t memoryBytes() const;   ///< bodies, contacts and node lists (not the shapes)
 
+    /// Makes the run periodic in `cell` (before the first step, no walls): bodies are wrapped into
+    /// it and meet the images of their neighbours across its faces. Body::v is then the velocity
+    /// relative to the cell's mean flow (the total velocity is v + cell().flow(x)); each step maps
+    /// positions and the cell by exp(L dt) (dem/periodic_cell.h) after the bodies' own drift.
+    /// Throws lsgrain::Error for a bad cell, walls, or a started run; the first step throws when
+    /// the cell is narrower than the minimum-image width (dem/periodic_broad_phase.h).
+    void setPeriodicCell(const PeriodicCell& cell);
+    bool periodic() const { return periodic_; }
+    const PeriodicCell& cell() const { return cell_; }
+    /// The cell's velocity gradient L from the next step on, 1/s.
+    void setVelocityGradient(const Eigen::Matrix3d& L);
+    /// Whole cells each body has crossed: its unwrapped position is x + H k.
+    const std::vector<Eigen::Vector3i>& images() const { return images_; }
+    /// Pa, per axis a: (1/V) sum over body contacts of k_n n_a^2 l_a^2, the stress change per
+    /// unit affine strain of the springs (last step; a stiffness for a cell servo). Periodic only.
+    const Eigen::Vector3d& cellModulus() const { return modulus_; }
+
     /// Recomputes the forces now (after the caller changed bodies or walls).
     void computeForces();
     /// Coulomb mu between bodies from now on (e.g. 0 during compression, 0.5 in shear).
@@ -102,6 +123,8 @@ private:
     void checkLoadedState() const;  // throws "simulation state: corrupt (...)" for a state no run reaches
     struct Contact : NodeCache {                   // the node lists: dem/pair_contact.h
         int a = 0, b = 0;                          // b: a body or a wall side (contact_side.h)
+        Eigen::Vector3i n = Eigen::Vector3i::Zero();  // periodic: b's image H n (unwrapped, periodic_broad_phase.h)
+        Eigen::Vector3d shift = Eigen::Vector3d::Zero();  // m, b's image from b's wrapped position (last evaluation)
         ContactHistory history;
         ContactEvaluation eval;                    // last evaluation
     };
@@ -109,6 +132,7 @@ private:
     void updateContactList();
     void evaluate(Contact& c, double dt) const;
     void forces(double dt);
+    void deformCell();  // periodic: the flow's step and the wrap into the cell
 
     std::vector<std::shared_ptr<const Shape>> shapes_;
     std::shared_ptr<const ContactLaw> law_;
@@ -123,6 +147,11 @@ private:
     std::vector<double> stiffness_, radii_;
     std::vector<Eigen::Vector3d> centres_;
     BroadPhase broad_{1.0};
+    PeriodicBroadPhase pbroad_{1.0};
+    PeriodicCell cell_;
+    std::vector<Eigen::Vector3i> images_;
+    Eigen::Vector3d modulus_ = Eigen::Vector3d::Zero();
+    bool periodic_ = false;
     double dt_ = 0, time_ = 0, elastic_ = 0, margin_ = 0;
     long steps_ = 0, samples_ = 0, pairs_ = 0, nodeListBuilds_ = 0;
     bool forcesValid_ = false, started_ = false;

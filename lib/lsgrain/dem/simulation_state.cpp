@@ -17,7 +17,8 @@ namespace {
 
 constexpr std::uint64_t kMagic = 0x6c73677261696e31ull;  // "lsgrain1"
 // 2: every record field by field, no padding (1 copied structs whole, padding bytes and all).
-constexpr std::uint32_t kVersion = 2;
+// 3: the periodic cell, the bodies' image counts, contact images and record shifts.
+constexpr std::uint32_t kVersion = 3;
 
 // Field by field, little-endian as this machine stores them: the bytes are a function of the
 // values alone (a struct copied whole would carry its padding, whatever memory held).
@@ -35,6 +36,12 @@ struct Out {
     void put(bool v) { put(std::uint8_t(v)); }
     void put(const Eigen::Vector3d& v) { put(v.x()), put(v.y()), put(v.z()); }
     void put(const Eigen::Quaterniond& q) { put(q.x()), put(q.y()), put(q.z()), put(q.w()); }
+    void put(const Eigen::Vector3i& v) { put(v.x()), put(v.y()), put(v.z()); }
+    void put(const Eigen::Matrix3d& m)
+    {
+        for (int k = 0; k < 9; ++k) put(m.data()[k]);
+    }
+    void put(const PeriodicPair& p) { put(p.i), put(p.j), put(p.n); }
     void put(const std::pair<int, int>& p) { put(p.first), put(p.second); }
     void put(const Body& b) { put(b.shape), put(b.x), put(b.q), put(b.v), put(b.w); }
     void put(const Wall& w)
@@ -44,6 +51,7 @@ struct Out {
     void put(const ContactRecord& r)
     {
         put(r.a), put(r.b), put(r.point), put(r.normal), put(r.fn), put(r.ft), put(r.overlap), put(r.nodes), put(r.nodesA), put(r.sliding);
+        put(r.shift);
     }
     void put(const NearNode& n) { put(n.index), put(n.gap); }
     void put(const ContactHistory& h) { put(h.shear), put(h.sliding); }
@@ -79,6 +87,12 @@ struct In {
     }
     void get(Eigen::Vector3d& v) { get(v.x()), get(v.y()), get(v.z()); }
     void get(Eigen::Quaterniond& q) { get(q.x()), get(q.y()), get(q.z()), get(q.w()); }
+    void get(Eigen::Vector3i& v) { get(v.x()), get(v.y()), get(v.z()); }
+    void get(Eigen::Matrix3d& m)
+    {
+        for (int k = 0; k < 9; ++k) get(m.data()[k]);
+    }
+    void get(PeriodicPair& p) { get(p.i), get(p.j), get(p.n); }
     void get(std::pair<int, int>& p) { get(p.first), get(p.second); }
     void get(Body& b) { get(b.shape), get(b.x), get(b.q), get(b.v), get(b.w); }
     void get(Wall& w)
@@ -88,6 +102,7 @@ struct In {
     void get(ContactRecord& r)
     {
         get(r.a), get(r.b), get(r.point), get(r.normal), get(r.fn), get(r.ft), get(r.overlap), get(r.nodes), get(r.nodesA), get(r.sliding);
+        get(r.shift);
     }
     void get(NearNode& n) { get(n.index), get(n.gap); }
     void get(ContactHistory& h) { get(h.shear), get(h.sliding); }
@@ -128,7 +143,12 @@ void Simulation::save(std::ostream& os) const
     o.put(std::uint64_t(contacts_.size()));
     for (const Contact& c : contacts_) {
         o.put(c.a), o.put(c.b), o.put(c.nearA), o.put(c.nearB), o.put(c.xa0), o.put(c.xb0), o.put(c.qa0), o.put(c.qb0);
-        o.put(c.nearValid), o.put(c.firstIsMaster), o.put(c.history);
+        o.put(c.nearValid), o.put(c.firstIsMaster), o.put(c.history), o.put(c.n);
+    }
+    o.put(periodic_);
+    if (periodic_) {
+        o.put(cell_.H), o.put(cell_.origin), o.put(cell_.velocityGradient), o.put(images_), o.put(modulus_);
+        o.put(pbroad_.skin()), o.put(pbroad_.rebuilds()), o.put(pbroad_.buildFractions()), o.put(pbroad_.buildCell()), o.put(pbroad_.pairs());
     }
     o.put(kMagic);
     o.flush();
@@ -165,9 +185,23 @@ void Simulation::load(std::istream& is)
     for (std::uint64_t k = 0; k < n; ++k) {
         Contact& c = contacts_.emplace_back();
         i.get(c.a), i.get(c.b), i.get(c.nearA), i.get(c.nearB), i.get(c.xa0), i.get(c.xb0), i.get(c.qa0), i.get(c.qb0);
-        i.get(c.nearValid), i.get(c.firstIsMaster), i.get(c.history);
+        i.get(c.nearValid), i.get(c.firstIsMaster), i.get(c.history), i.get(c.n);
         if (c.a < 0 || c.a >= int(bodies_.size()) || c.b >= int(bodies_.size()) || wallOfSide(c.b) >= int(walls_.size()))
             throw Error("simulation state: corrupt contact list");
+    }
+    i.get(periodic_);
+    images_.assign(bodies_.size(), Eigen::Vector3i::Zero());
+    if (periodic_) {
+        double pskin = 0;
+        long prebuilds = 0;
+        std::vector<Eigen::Vector3d> s0;
+        Eigen::Matrix3d H0;
+        std::vector<PeriodicPair> ppairs;
+        i.get(cell_.H), i.get(cell_.origin), i.get(cell_.velocityGradient), i.get(images_), i.get(modulus_);
+        i.get(pskin), i.get(prebuilds), i.get(s0), i.get(H0), i.get(ppairs);
+        if (!(pskin > 0 && std::isfinite(pskin))) corrupt("periodic broad phase");
+        pbroad_ = PeriodicBroadPhase(pskin);
+        pbroad_.restore(std::move(s0), H0, std::move(ppairs), prebuilds);
     }
     i.get(magic);
     if (magic != kMagic) throw Error("simulation state: truncated or corrupt (no end mark)");
@@ -179,6 +213,22 @@ void Simulation::checkLoadedState() const
 {
     // What step() relies on and a saved run always satisfies (fuzz_checkpoint found these).
     const int nb = int(bodies_.size()), nw = int(walls_.size());
+    if (periodic_) {
+        try {
+            cell_.validate();
+        } catch (const Error&) {
+            corrupt("periodic cell");
+        }
+        if (nw > 0 || images_.size() != bodies_.size() || !pbroad_.buildCell().allFinite() || !(pbroad_.buildCell().determinant() > 0))
+            corrupt("periodic cell");
+        if (!finiteVector(modulus_) || modulus_.minCoeff() < 0) corrupt("the cell's modulus");
+        for (const auto& k : images_)
+            if (k.cwiseAbs().maxCoeff() > (1 << 20)) corrupt("a body's image count");
+        for (const auto& s : pbroad_.buildFractions())
+            if (!finiteVector(s)) corrupt("periodic broad phase");
+        for (const PeriodicPair& p : pbroad_.pairs())
+            if (p.i < 0 || p.i >= p.j || p.j >= nb) corrupt("periodic broad-phase pair list");
+    }
     if (steps_ < 0 || !(time_ >= 0 && std::isfinite(time_)) || !(dt_ >= 0 && std::isfinite(dt_)) || (started_ && dt_ == 0))
         corrupt("clock");
     if (!(margin_ >= 0 && std::isfinite(margin_)) || (started_ && margin_ == 0) || !std::isfinite(elastic_) ||
@@ -226,10 +276,12 @@ void Simulation::checkLoadedState() const
     for (const Wall& w : walls_)
         if (!finiteVector(w.force) || !(w.stiffness >= 0 && std::isfinite(w.stiffness)) || w.contacts < 0) corrupt("a wall's forces");
     for (const ContactRecord& r : records_)
-        if (r.a < 0 || r.a >= nb || r.b >= nb || wallOfSide(r.b) >= nw) corrupt("contact records");
+        if (r.a < 0 || r.a >= nb || r.b >= nb || wallOfSide(r.b) >= nw || !finiteVector(r.shift)) corrupt("contact records");
     for (std::size_t k = 0; k < contacts_.size(); ++k) {
         const Contact& c = contacts_[k];
-        if (k > 0 && !(std::make_pair(contacts_[k - 1].a, contacts_[k - 1].b) < std::make_pair(c.a, c.b))) corrupt("contact order");
+        const Contact& p = k > 0 ? contacts_[k - 1] : c;
+        if (k > 0 && !(PeriodicPair{p.a, p.b, p.n} < PeriodicPair{c.a, c.b, c.n})) corrupt("contact order");
+        if (!periodic_ && !c.n.isZero()) corrupt("a contact's image");
         const std::size_t nodesA = shape(bodies_[std::size_t(c.a)].shape).nodes().size(),
                           nodesB = !isWallSide(c.b) ? shape(bodies_[std::size_t(c.b)].shape).nodes().size() : 0;
         for (const NearNode& m : c.nearA)

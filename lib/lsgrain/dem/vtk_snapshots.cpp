@@ -1,5 +1,6 @@
 #include "lsgrain/dem/vtk_snapshots.h"
 #include "lsgrain/dem/contact_side.h"
+#include "lsgrain/dem/love_weber.h"
 
 #include "lsgrain/error.h"
 #include "lsgrain/io/vtp_file.h"
@@ -74,7 +75,7 @@ void writeContacts(const Simulation& sim, const std::string& path)
         xyz.insert(xyz.end(), {a.x(), a.y(), a.z(), c.point.x(), c.point.y(), c.point.z()});
         conn.insert(conn.end(), {base, base + 1});
         if (!c.withWall()) {
-            const Eigen::Vector3d& b = sim.bodies()[std::size_t(c.b)].x;
+            const Eigen::Vector3d b = sim.bodies()[std::size_t(c.b)].x + c.shift;  // b's image in a periodic cell
             xyz.insert(xyz.end(), {b.x(), b.y(), b.z()});
             conn.push_back(base + 2);
         }
@@ -91,9 +92,40 @@ void writeContacts(const Simulation& sim, const std::string& path)
     f.write(path);
 }
 
+/// walls_NNNNNN.vtp of a periodic cell: its six faces, with the Love-Weber stress of the body
+/// contacts (Eq. 7) normal to each.
+void writeCell(const Simulation& sim, const std::string& path)
+{
+    const PeriodicCell& cell = sim.cell();
+    const Eigen::Matrix3d s = loveWeberStress(sim.contacts(), sim.bodies(), cell.volume());
+    std::vector<double> xyz, stress;
+    std::vector<std::int64_t> conn, offs;
+    for (int a = 0; a < 3; ++a)
+        for (const double side : {0.0, 1.0}) {
+            const int a1 = (a + 1) % 3, a2 = (a + 2) % 3;
+            const std::int64_t base = std::int64_t(xyz.size() / 3);
+            for (const auto& [u, v] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 1}}) {
+                Eigen::Vector3d f = Eigen::Vector3d::Zero();
+                f[a] = side, f[a1] = u, f[a2] = v;
+                const Eigen::Vector3d p = cell.origin + cell.H * f;
+                xyz.insert(xyz.end(), {p.x(), p.y(), p.z()});
+            }
+            conn.insert(conn.end(), {base, base + 1, base + 2, base + 3});
+            offs.push_back(std::int64_t(conn.size()));
+            const Eigen::Vector3d n = cell.H.col(a1).cross(cell.H.col(a2)).normalized();
+            stress.push_back(n.dot(s * n));
+        }
+    VtpFile f;
+    f.points(std::move(xyz));
+    f.polys(std::move(conn), std::move(offs));
+    f.cellData("normal_stress_Pa", std::move(stress));
+    f.write(path);
+}
+
 /// walls_NNNNNN.vtp: a rectangle per wall.
 void writeWalls(const Simulation& sim, const std::string& path)
 {
+    if (sim.periodic()) return writeCell(sim, path);
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo, mid = Eigen::Vector3d::Zero();
     for (const Body& b : sim.bodies()) {
         const double r = sim.shape(b.shape).boundingRadius();

@@ -33,7 +33,7 @@ ContactSnapshot contactSnapshot(const Simulation& sim, const Eigen::Vector3d& bo
         ContactSample c;
         c.a = r.a, c.b = r.b, c.sliding = r.sliding, c.point = r.point, c.normal = r.normal, c.fn = r.fn, c.ft = r.ft;
         const Eigen::Vector3d& xa = sim.bodies()[std::size_t(r.a)].x;
-        const Eigen::Vector3d xb = !r.withWall() ? sim.bodies()[std::size_t(r.b)].x : r.point;
+        const Eigen::Vector3d xb = !r.withWall() ? Eigen::Vector3d(sim.bodies()[std::size_t(r.b)].x + r.shift) : r.point;  // b's image in a periodic cell
         c.branch = xb - xa, c.ra = r.point - xa, c.rb = r.point - xb;
         s.contacts.push_back(c);
     }

@@ -123,6 +123,7 @@ std::string resumeConfigText(const TriaxialConfig& c)
     putNum("contact.restitution", c.law.restitution), putNum("contact.no_attraction", c.law.noAttraction);
     putNum("contact.friction", c.friction), putNum("contact.wall_friction", c.wallFriction);
     putNum("specimen.solid_fraction", c.solidFraction), putNum("specimen.seed", c.seed);
+    if (c.periodic()) put("boundary.kind", "periodic");  // walls: the text of the checkpoints before the cell
     putNum("isotropic.stress", c.confining), putNum("isotropic.tolerance", c.stressTolerance);
     putNum("isotropic.kinetic_ratio", c.kineticRatio);
     putNum("shear.strain_rate", c.strainRate);

@@ -64,8 +64,10 @@ std::vector<EffectiveConfigValue> effectiveTriaxialConfig(const TriaxialConfig& 
         use("contact", "damping_ratio", jsonReal(c.law.dampingRatio));
         skip("contact", "restitution", "not set: damping_ratio sets the dashpot");
     }
-    use("contact", "friction", jsonReal(c.friction)), use("contact", "wall_friction", jsonReal(c.wallFriction));
+    use("contact", "friction", jsonReal(c.friction));
+    c.periodic() ? skip("contact", "wall_friction", "a periodic cell has no walls") : use("contact", "wall_friction", jsonReal(c.wallFriction));
     use("specimen", "solid_fraction", jsonReal(c.solidFraction)), use("specimen", "seed", c.seed);
+    use("boundary", "kind", c.periodic() ? "periodic" : "walls");
     use("isotropic", "stress", jsonReal(c.confining)), use("isotropic", "tolerance", jsonReal(c.stressTolerance));
     use("isotropic", "kinetic_ratio", jsonReal(c.kineticRatio)), use("isotropic", "max_steps", c.maxCompressionSteps);
     use("shear", "strain_rate", jsonReal(c.strainRate)), use("shear", "axial_strain", jsonReal(c.axialStrain));

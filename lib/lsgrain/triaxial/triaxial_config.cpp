@@ -192,6 +192,13 @@ void readProtocol(const Reader& r, const toml::table& root, TriaxialConfig& c)
         c.seed = unsigned(r.integer(t, "specimen.", "seed", 1, 0, 4294967295L));
     }
     {
+        const auto& t = r.table(root, "boundary");
+        const std::string kind = r.text(t, "boundary.", "kind", "walls", {"walls", "periodic"});
+        c.boundary = kind == "periodic" ? TriaxialBoundary::Periodic : TriaxialBoundary::Walls;
+        if (c.periodic() && r.table(root, "contact").get("wall_friction"))
+            r.fail("contact.wall_friction", "a periodic cell has no walls (boundary.kind = \"periodic\")");
+    }
+    {
         const auto& t = r.table(root, "isotropic");
         c.confining = r.num(t, "isotropic.", "stress", 1e5, 0, 1e10, true);
         c.stressTolerance = r.num(t, "isotropic.", "tolerance", 0.01, 0, 0.5, true);
@@ -236,7 +243,8 @@ TriaxialConfig buildConfig(const toml::table& root, const std::string& path, con
     for (const auto& s : triaxialConfigKeys()) tables.insert(s.name);
     r.onlyKeys(root, "", tables);
     for (const auto& s : triaxialConfigKeys()) {
-        if (s.name != "shapes" && !root.get(s.name)) c.defaultedSections.push_back(s.name);
+        // [boundary] is optional: walls, the paper's box, unless it says otherwise.
+        if (s.name != "shapes" && s.name != "boundary" && !root.get(s.name)) c.defaultedSections.push_back(s.name);
         r.onlyKeys(r.table(root, s.name.c_str()), s.name + ".", keysOf(s.name));
     }
     readShapes(r, r.table(root, "shapes"), std::filesystem::path(path).parent_path(), c);
@@ -253,6 +261,7 @@ const std::vector<TriaxialConfigSection>& triaxialConfigKeys()
         {"shapes", {"files", "grid", "copies", "count", "scale", "density", "nodes", "resolution", "units"}},
         {"contact", {"mode", "kn", "ks", "kn_area", "ks_area", "damping_ratio", "restitution", "friction", "wall_friction"}},
         {"specimen", {"solid_fraction", "seed"}},
+        {"boundary", {"kind"}},
         {"isotropic", {"stress", "tolerance", "kinetic_ratio", "max_steps"}},
         {"shear", {"strain_rate", "axial_strain"}},
         {"servo", {"alpha", "max_speed"}},

@@ -14,6 +14,10 @@ namespace lsgrain {
 /// the memory a run needs is estimated and checked separately (docs/triaxial.md "Checks").
 constexpr int kMaxTriaxialBodies = 1000000;
 
+/// What holds the specimen: six servo walls (the paper's box) or a periodic cell (no walls; the
+/// bulk without a boundary layer, dem/periodic_cell.h).
+enum class TriaxialBoundary { Walls, Periodic };
+
 struct TriaxialConfig {
     std::string path;                ///< the file it was read from ("" when built in code); names it in resume errors
     // [shapes]
@@ -34,6 +38,9 @@ struct TriaxialConfig {
     // [specimen]
     double solidFraction = 0.1;      ///< of the initial loose packing (sets the box)
     unsigned seed = 1;
+    // [boundary]
+    TriaxialBoundary boundary = TriaxialBoundary::Walls;  ///< kind = "walls" | "periodic"
+    bool periodic() const { return boundary == TriaxialBoundary::Periodic; }
     // [isotropic]
     double confining = 1e5;          ///< sigma_0, Pa
     double stressTolerance = 0.01;   ///< |sigma_ii / sigma_0 - 1| at the end of compression
@@ -72,7 +79,8 @@ const std::vector<TriaxialConfigSection>& triaxialConfigKeys();
 /// Throws lsgrain::Error "FILE: key: problem" for a missing file, a folder, bad TOML, an unknown key or a bad value,
 /// and for a value the run would not use: both of shapes.copies and shapes.count, of contact.restitution
 /// and contact.damping_ratio, a key of another contact mode, shapes.grid without a .vdb file,
-/// shapes.units or shapes.resolution without a mesh (docs/triaxial.md "Checks").
+/// shapes.units or shapes.resolution without a mesh, contact.wall_friction in a periodic cell
+/// (docs/triaxial.md "Checks").
 /// `extraTables`: top-level tables a caller parses itself (the study's [study]), not refused as unknown.
 TriaxialConfig readTriaxialConfig(const std::string& path, const std::vector<std::string>& extraTables = {});
 

@@ -13,6 +13,7 @@
 #include "lsgrain/triaxial/triaxial_run_impl.h"
 #include "lsgrain/triaxial/triaxial_specimen.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cmath>
@@ -38,6 +39,22 @@ Progress progressOf(const TriaxialStatus& s, const TriaxialConfig& c)
     p.text = buf;
     if (s.remainingSeconds >= 0) p.text += ", " + std::to_string(long(s.remainingSeconds)) + " s left";
     return p;
+}
+
+/// A periodic cell must stay wider than its largest body reaches, D + skin (dem/periodic_broad_phase.h),
+/// to the end of the shear: its height then, from a dense packing (solid fraction 0.70; the bundled
+/// ballast compressed to 0.65 in a cell) and the final axial strain, is checked before anything runs.
+void checkPeriodicSize(const TriaxialConfig& c, const std::vector<std::shared_ptr<const Shape>>& shapes, const std::vector<int>& which,
+                       double solidVolume)
+{
+    double rMax = 0, rMin = 1e300;
+    for (int s : which) rMax = std::max(rMax, shapes[std::size_t(s)]->boundingRadius()), rMin = std::min(rMin, shapes[std::size_t(s)]->boundingRadius());
+    const double need = 2 * rMax + 0.1 * rMin, height = std::cbrt(solidVolume / 0.70) * (1 - c.axialStrain);
+    if (height < need)
+        throw Error((c.path.empty() ? std::string("triaxial") : c.path) + ": " + (c.count > 0 ? "shapes.count" : "shapes.copies") + ": " + std::to_string(which.size()) +
+                    " bodies make a periodic cell about " + num(height) + " m high at shear.axial_strain = " + num(c.axialStrain) +
+                    ", below the " + num(need) + " m the largest body needs not to reach its own image (bounding diameter " + num(2 * rMax) +
+                    " m): more bodies, or a smaller final strain");
 }
 
 }  // namespace
@@ -70,6 +87,9 @@ void TriaxialRun::Impl::build(bool resume)
     // Every check that can fail comes before the first file: folder, checkpoint,
     // shapes, memory, the time step's stability and initial overlaps (computeForces).
     checkRunFolder(dir, resume);
+    if (c.periodic() && setup.engine)
+        throw Error((c.path.empty() ? std::string("triaxial") : c.path) + ": boundary.kind = \"periodic\" runs on lsgrain's own engine only (`lsgrain triaxial`): "
+                    "the LIGGGHTS route has no periodic cell yet");
     if (!c.defaultedSections.empty()) lsgrain::warn(cb.warn, defaultedSectionsLine(c, dir + "/effective_config.toml"));
     configJson = effectiveConfigJson(c);
     const std::string cpPath = dir + "/checkpoint.bin";
@@ -88,6 +108,7 @@ void TriaxialRun::Impl::build(bool resume)
     for (int i = 0; i < n; ++i) which.push_back(i % int(shapes.size()));
     for (int s : which) solidVolume += shapes[std::size_t(s)]->volume();
     d50 = medianDiameter(shapes, which);
+    if (c.periodic()) checkPeriodicSize(c, shapes, which, solidVolume);
     SimulationOptions o;
     o.timeStepFactor = c.timeStepFactor;
     o.localDamping = c.localDamping;
@@ -140,6 +161,9 @@ bool TriaxialRun::Impl::compressed() const
     if (!(ek < c.kineticRatio * c.law.kn * d50 * d50)) return false;
     for (const Wall& w : sim->walls())
         if (std::abs(w.stress() / c.confining - 1) > c.stressTolerance) return false;
+    if (c.periodic())
+        for (int a = 0; a < 3; ++a)
+            if (std::abs(boundaryStress(a) / c.confining - 1) > c.stressTolerance) return false;
     return true;
 }
 
@@ -149,13 +173,13 @@ void TriaxialRun::Impl::startShear()
     const Eigen::Matrix3d lw = loveWeber(false), lww = loveWeber(true);
     for (int a = 0; a < 3; ++a) {
         auto& e = st.endCompression;
-        e.walls[a] = sim->walls()[std::size_t(plusWall(a))].stress(), e.bodies[a] = lw(a, a), e.withWalls[a] = lww(a, a);
+        e.walls[a] = boundaryStress(a), e.bodies[a] = lw(a, a), e.withWalls[a] = lww(a, a);
     }
     st.e0 = L.prod() / solidVolume - 1;
     st.coreSolid = coreSolid();
     st.H0 = L.z(), st.V0 = L.prod(), st.stage = TriaxialStage::Shear, st.shearStart = sim->steps();
     sim->setFriction(c.friction);
-    for (int k = 0; k < kBoxWalls; ++k) sim->wall(k).friction = c.wallFriction;
+    for (int k = 0; k < int(sim->walls().size()); ++k) sim->wall(k).friction = c.wallFriction;
     if (setup.engine) setup.engine->control(wallControl());
     snapshot();
     writeSummary();
@@ -215,6 +239,28 @@ void TriaxialRun::Impl::reportProgress(std::chrono::steady_clock::time_point t0,
     cb.report(progressOf(status, c));
 }
 
+void TriaxialRun::Impl::controlBoundary(double dt)
+{
+    const bool compression = st.stage == TriaxialStage::Compression;
+    if (c.periodic()) {  // the cell's strain rates: sigma_0 on every axis, or on the lateral ones with z at the shear rate
+        const CellServo cs{c.confining, c.servoAlpha, c.servoMaxSpeed};
+        const Eigen::Vector3d L = box(), M = sim->cellModulus();
+        const Eigen::Matrix3d s = loveWeber(false);
+        Eigen::Matrix3d G = Eigen::Matrix3d::Zero();
+        for (int a = 0; a < 3; ++a) G(a, a) = cs.strainRate(s(a, a), M[a], L[a], dt);
+        if (!compression) G(2, 2) = -c.strainRate * st.H0 / L.z();  // the height shrinks at strain_rate x H0, as the top wall moves
+        sim->setVelocityGradient(G);
+        return;
+    }
+    if (compression) {
+        for (int k = 0; k < kBoxWalls; ++k) servo.control(sim->wall(k), dt);
+    } else {
+        for (int k = kWallMinusX; k <= kWallPlusY; ++k) servo.control(sim->wall(k), dt);  // lateral: sigma_0
+        sim->wall(kWallBottom).velocity.setZero();
+        sim->wall(kWallTop).velocity = c.strainRate * st.H0 * sim->walls()[kWallTop].normal;
+    }
+}
+
 TriaxialWallControl TriaxialRun::Impl::wallControl() const
 {
     TriaxialWallControl w;
@@ -238,13 +284,7 @@ void TriaxialRun::runSteps()
         m.stopIfAsked();
         Simulation& sim = *m.sim;
         const double dt = sim.dt();  // set when the forces were first computed
-        if (m.st.stage == TriaxialStage::Compression) {
-            for (int k = 0; k < kBoxWalls; ++k) m.servo.control(sim.wall(k), dt);
-        } else {
-            for (int k = kWallMinusX; k <= kWallPlusY; ++k) m.servo.control(sim.wall(k), dt);  // lateral: sigma_0
-            sim.wall(kWallBottom).velocity.setZero();
-            sim.wall(kWallTop).velocity = m.c.strainRate * m.st.H0 * sim.walls()[kWallTop].normal;
-        }
+        m.controlBoundary(dt);
         sim.step();
         m.setAreas();
         const long n = sim.steps();

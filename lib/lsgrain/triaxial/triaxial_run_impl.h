@@ -4,6 +4,7 @@
 // triaxial_recorder.cpp, and the checkpoint of the run state in triaxial_run_state.cpp.
 #pragma once
 #include "lsgrain/dem/box_walls.h"
+#include "lsgrain/dem/cell_servo.h"
 #include "lsgrain/dem/core_solid_fraction.h"
 #include "lsgrain/dem/love_weber.h"
 #include "lsgrain/dem/servo_wall.h"
@@ -61,7 +62,11 @@ struct TriaxialRun::Impl {
     OutputLedger ledger;     // what the run has written, for its checkpoints
 
     const Shape& shape(int i) const { return *shapes[std::size_t(i)]; }
-    Eigen::Vector3d box() const { return boxSize(sim->walls()); }
+    /// Edge lengths of the box or of the (orthorhombic) periodic cell, m.
+    Eigen::Vector3d box() const { return c.periodic() ? Eigen::Vector3d(sim->cell().H.diagonal()) : boxSize(sim->walls()); }
+    /// Normal stress on the boundary across axis a, Pa: the + wall's, or in a periodic cell the
+    /// Love-Weber stress of the body contacts (Eq. 7).
+    double boundaryStress(int a) const { return c.periodic() ? loveWeber(false)(a, a) : sim->walls()[std::size_t(plusWall(a))].stress(); }
     Eigen::Matrix3d loveWeber(bool walls) const
     {
         const Eigen::Vector3d L = box();
@@ -69,12 +74,14 @@ struct TriaxialRun::Impl {
     }
     void setAreas()
     {
+        if (c.periodic()) return;
         const Eigen::Vector3d L = box();
         for (int k = 0; k < kBoxWalls; ++k) sim->wall(k).area = boxFaceArea(L, k);
     }
-    /// Solid fraction more than D50 inside every wall (dem/core_solid_fraction.h).
+    /// Solid fraction more than D50 inside every wall (dem/core_solid_fraction.h); all of a periodic cell.
     double coreSolid() const
     {
+        if (c.periodic()) return solidVolume / box().prod();
         return coreSolidFraction(*sim, boxCorner(sim->walls()), box(), d50);
     }
     double inertialNumber(double p) const { return p > 0 ? c.strainRate * d50 * std::sqrt(density / p) : 0; }
@@ -94,6 +101,7 @@ struct TriaxialRun::Impl {
     void build(bool resume);
     bool compressed() const;
     void startShear();
+    void controlBoundary(double dt);  // the servo walls or the periodic cell's strain rates, for the next step
     TriaxialWallControl wallControl() const;  // for an engine (triaxial_engine.h)
     void stopIfAsked();                         // a stop: checkpoint, then Interrupted
     void reportProgress(std::chrono::steady_clock::time_point t0, long steps0);

@@ -20,6 +20,11 @@ void placeTriaxialSpecimen(Simulation& sim, const TriaxialConfig& c, const std::
                     num(c.solidFraction) + ")");
     }
     for (const Body& b : bodies) sim.addBody(b);
+    if (c.periodic()) {  // the bodies' bounding spheres lie inside the box: none meets an image
+        sim.setPeriodicCell(PeriodicCell::box(Eigen::Vector3d::Constant(L)));
+        sim.setFriction(0);
+        return;
+    }
     for (int a = 0; a < 3; ++a)  // in BoxWall's order: minusWall(a), plusWall(a)
         for (const double s : {-1.0, 1.0}) {
             Wall w;
