@@ -26,7 +26,7 @@ cd "$build"
 # Unit tests left out: minutes each under the sanitizers (times in docs/validation.md); the same
 # code runs in the faster abrasion, APSS and [dem] tests and in fuzz_checkpoint. A ctest regex
 # over the Catch2 names: the 30 % scan abrasion, the b/CFL/redistancing sweep, the two shape
-# studies, the block on a slope, the 200-body packing and the two triaxial runs.
-skip='^(real scan abraded to 30 %|the shape at a mass loss depends neither|study of a sphere: no concave vertex|study outputs: tables|block on an inclined wall|frictionless undamped packing of 200 bodies|triaxial on level-set spheres|triaxial: a run stopped mid-shear)'
+# studies, the block on a slope, the 200-body packing and the walled and periodic triaxial runs.
+skip='^(real scan abraded to 30 %|the shape at a mass loss depends neither|study of a sphere: no concave vertex|study outputs: tables|block on an inclined wall|frictionless undamped packing of 200 bodies|triaxial on level-set spheres|triaxial: a run stopped mid-shear|periodic triaxial on spheres|periodic triaxial: stopped mid-shear)'
 ctest --output-on-failure -j "$jobs" --timeout 900 -L unit -E "$skip"
 if [ "$seconds" != 0 ]; then ctest --output-on-failure -j "$jobs" -L fuzz; fi

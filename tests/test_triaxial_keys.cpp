@@ -67,6 +67,7 @@ std::map<std::string, Change> changes()
         {"contact.damping_ratio", {"0.3", {}}},      {"contact.restitution", {"0.5", {}}},
         {"contact.friction", {"0.3", {}}},           {"contact.wall_friction", {"0.2", {}}},
         {"specimen.solid_fraction", {"0.05", {}}},   {"specimen.seed", {"7", {}}},
+        {"boundary.kind", {"\"periodic\"", {}}},
         {"isotropic.stress", {"2e5", {}}},           {"isotropic.tolerance", {"0.02", {}}},
         {"isotropic.kinetic_ratio", {"1e-8", {}}},   {"isotropic.max_steps", {"1000", {}}},
         {"shear.strain_rate", {"0.005", {}}},        {"shear.axial_strain", {"0.3", {}}},

@@ -5,6 +5,7 @@
 # mu = 0.5 at 0.3 1/s (inertial number ~1e-3) to eps1 = 0.55, frictionless rigid walls, local damping 0.3,
 # kn = ks = 4e6 N/m. Writes OUT/lsgrain (our run), OUT/yade (YADE's) and prints both summaries.
 # PERIODIC=1 adds YADE's run of the same spheres in a periodic cell (no walls) in OUT/yade_periodic.
+# BOUNDARY=periodic runs our side in a periodic cell too ([boundary] kind = "periodic", OUT/lsgrain_periodic).
 set -euo pipefail
 out=${1:?usage: sphere_control.sh OUT N [THREADS]}; n=${2:?N}; j=${3:-1}; part=${PART:-both}
 here=$(cd "$(dirname "$0")" && pwd); root=$(cd "$here/../.." && pwd)
@@ -44,9 +45,14 @@ local_damping = 0.3
 every = 2000
 checkpoint_every = 50000
 TOML
-if [ "$part" != yade ] && { [ ! -f "$out/lsgrain/summary.json" ] || [ "$(python3 -c "import json;print(json.load(open('$out/lsgrain/summary.json'))['stage'])")" != done ]; }; then
-  resume=""; [ -f "$out/lsgrain/checkpoint.bin" ] && resume=--resume
-  /usr/bin/time -f "lsgrain: %e s" "$exe" -j "$j" triaxial "$out/spheres.toml" --out "$out/lsgrain" $resume
+ours=lsgrain; cfg=spheres.toml
+if [ "${BOUNDARY:-walls}" = periodic ]; then
+  ours=lsgrain_periodic; cfg=spheres_periodic.toml
+  sed -e '/^wall_friction/d' -e 's/^\[isotropic\]/[boundary]\nkind = "periodic"\n[isotropic]/' "$out/spheres.toml" > "$out/$cfg"
+fi
+if [ "$part" != yade ] && { [ ! -f "$out/$ours/summary.json" ] || [ "$(python3 -c "import json;print(json.load(open('$out/$ours/summary.json'))['stage'])")" != done ]; }; then
+  resume=""; [ -f "$out/$ours/checkpoint.bin" ] && resume=--resume
+  /usr/bin/time -f "lsgrain ($ours): %e s" "$exe" -j "$j" triaxial "$out/$cfg" --out "$out/$ours" $resume
 fi
 if [ "$part" = lsgrain ]; then :
 elif command -v yade >/dev/null; then
@@ -63,10 +69,10 @@ fi
 /usr/bin/python3 - "$out" <<'PY'
 import json, os, sys
 o = sys.argv[1]
-for name in ('lsgrain', 'yade', 'yade_periodic'):
+for name in ('lsgrain', 'lsgrain_periodic', 'yade', 'yade_periodic'):
     p = os.path.join(o, name, 'summary.json')
     if os.path.exists(p):
         s = json.load(open(p)); c = s['critical_state']
-        print('%-13s N=%d e0 %.3f phi_peak %.1f deg phi_c %.1f deg e_c %.3f (%d rows at eps1 >= 0.4)' %
+        print('%-16s N=%d e0 %.3f phi_peak %.1f deg phi_c %.1f deg e_c %.3f (%d rows at eps1 >= 0.4)' %
               (name, s['particles'], s['e0'], s['phi_peak_deg'], c['phi_c_deg'], c['e_c'], c['rows']))
 PY
