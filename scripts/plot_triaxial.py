@@ -34,7 +34,9 @@ def run_label(run):
     try:
         with open(os.path.join(run, "summary.json")) as f:
             s = json.load(f)
-        return "%s: %d particles (%d shapes), $D_{50}$ = %.1f mm" % (name, s["particles"], s["shapes"], 1e3 * s["D50_m"])
+        cell = s.get("config", {}).get("boundary", {}).get("kind") == "periodic"
+        return "%s: %d particles (%d shapes), $D_{50}$ = %.1f mm%s" % (name, s["particles"], s["shapes"], 1e3 * s["D50_m"],
+                                                                ", periodic cell" if cell else "")
     except (OSError, KeyError, TypeError, ValueError):
         return "run %s" % name
 
@@ -53,7 +55,7 @@ def figure(runs):
     b.set_ylabel("volumetric strain $\\varepsilon_v$ = ln($V_0/V$) (%)\nnegative = dilation, positive = contraction")
     b.axhline(0, color="0.5", lw=0.6)
     b.set_xlabel("axial strain $\\varepsilon_1$ (%)")
-    a.set_title("(a) stress ratio q/p (Love-Weber stress, Eq. 7, with the wall contacts), shear stage", fontsize=9)
+    a.set_title("(a) stress ratio q/p (Love-Weber stress, Eq. 7, with any wall contacts), shear stage", fontsize=9)
     b.set_title("(b) volumetric strain $\\varepsilon_v$ (negative = dilation)", fontsize=9)
     a.legend(fontsize=8, title="run folder: specimen", title_fontsize=8)
     a.grid(alpha=0.3)

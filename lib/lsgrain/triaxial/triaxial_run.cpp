@@ -44,8 +44,9 @@ Progress progressOf(const TriaxialStatus& s, const TriaxialConfig& c)
 /// A periodic cell must stay wider than its largest body reaches, D + skin (dem/periodic_broad_phase.h),
 /// to the end of the shear: its height then, from a dense packing (solid fraction 0.70; the bundled
 /// ballast compressed to 0.65 in a cell) and the final axial strain, is checked before anything runs.
-void checkPeriodicSize(const TriaxialConfig& c, const std::vector<std::shared_ptr<const Shape>>& shapes, const std::vector<int>& which,
-                       double solidVolume)
+/// Returns that height (m).
+double checkPeriodicSize(const TriaxialConfig& c, const std::vector<std::shared_ptr<const Shape>>& shapes, const std::vector<int>& which,
+                         double solidVolume)
 {
     double rMax = 0, rMin = 1e300;
     for (int s : which) rMax = std::max(rMax, shapes[std::size_t(s)]->boundingRadius()), rMin = std::min(rMin, shapes[std::size_t(s)]->boundingRadius());
@@ -55,6 +56,7 @@ void checkPeriodicSize(const TriaxialConfig& c, const std::vector<std::shared_pt
                     " bodies make a periodic cell about " + num(height) + " m high at shear.axial_strain = " + num(c.axialStrain) +
                     ", below the " + num(need) + " m the largest body needs not to reach its own image (bounding diameter " + num(2 * rMax) +
                     " m): more bodies, or a smaller final strain");
+    return height;
 }
 
 }  // namespace
@@ -108,7 +110,14 @@ void TriaxialRun::Impl::build(bool resume)
     for (int i = 0; i < n; ++i) which.push_back(i % int(shapes.size()));
     for (int s : which) solidVolume += shapes[std::size_t(s)]->volume();
     d50 = medianDiameter(shapes, which);
-    if (c.periodic()) checkPeriodicSize(c, shapes, which, solidVolume);
+    if (c.periodic()) {
+        // Legal but not bulk: a cell a couple of grains high locks into a column through its images
+        // (27 spheres sheared to eps1 = 0.3 in a cell 1.6 D high reached 7.5 MPa axially).
+        const double height = checkPeriodicSize(c, shapes, which, solidVolume);
+        if (height < 3 * d50)
+            lsgrain::warn(cb.warn, "the periodic cell ends the shear about " + num(height) + " m high, " + num(height / d50) +
+                                       " D50: below ~3 D50 it can lock into a column (more bodies)");
+    }
     SimulationOptions o;
     o.timeStepFactor = c.timeStepFactor;
     o.localDamping = c.localDamping;
