@@ -14,9 +14,8 @@ struct CellServo {
 
     /// The axis's strain rate for the next step of dt, 1/s: its stress sigma (Pa), modulus M (Pa)
     /// and length (m).
+    /// (The parameters are the triaxial config's servo ones, checked there and by ServoWall::validate.)
     double strainRate(double sigma, double modulus, double length, double dt) const;
-    /// Throws lsgrain::Error for a bad parameter.
-    void validate() const;
 };
 
 }  // namespace lsgrain

@@ -64,7 +64,8 @@ void TriaxialRun::Impl::writeRow()
     char line[640];
     std::snprintf(line, sizeof line, "%.9g,%ld,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.4g,%.6g,%.6g,%.6g,%.4g,%.3g,%.6g,%.6g,%.6g,%.3g,%.6g,%.6g,%.6g,%.4g\n",
                   sim->time(), sim->steps(), stageNumber(st.stage), eps1, epsV, e, p, q, p > 0 ? q / p : 0, phi, 2.0 * pp / double(sim->bodies().size()),
-                  boundaryStress(0), boundaryStress(1), boundaryStress(2), sim->kineticEnergy(), I, pb, qb, eCore,
+                  c.periodic() ? sb(0, 0) : boundaryStress(0), c.periodic() ? sb(1, 1) : boundaryStress(1),
+                  c.periodic() ? sb(2, 2) : boundaryStress(2), sim->kineticEnergy(), I, pb, qb, eCore,
                   Icur, L.x(), L.y(), L.z(), overlap);
     append("timeseries.csv", line);
     const ContactSnapshot snap = contactSnapshot(*sim, L, stageNumber(st.stage), eps1);

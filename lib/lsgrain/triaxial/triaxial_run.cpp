@@ -170,9 +170,11 @@ bool TriaxialRun::Impl::compressed() const
     if (!(ek < c.kineticRatio * c.law.kn * d50 * d50)) return false;
     for (const Wall& w : sim->walls())
         if (std::abs(w.stress() / c.confining - 1) > c.stressTolerance) return false;
-    if (c.periodic())
+    if (c.periodic()) {
+        const Eigen::Matrix3d s = loveWeber(false);  // the cell's boundary stress (boundaryStress), once
         for (int a = 0; a < 3; ++a)
-            if (std::abs(boundaryStress(a) / c.confining - 1) > c.stressTolerance) return false;
+            if (std::abs(s(a, a) / c.confining - 1) > c.stressTolerance) return false;
+    }
     return true;
 }
 
