@@ -23,10 +23,20 @@ export LSAN_OPTIONS=suppressions=$supp/lsan.txt:print_suppressions=0
 cmake --build "$build" -j "$jobs"
 [ "${1:-}" = "--build-only" ] && exit 0
 cd "$build"
-# Unit tests left out: minutes each under the sanitizers (times in docs/validation.md); the same
-# code runs in the faster abrasion, APSS and [dem] tests and in fuzz_checkpoint. A ctest regex
-# over the Catch2 names: the 30 % scan abrasion, the b/CFL/redistancing sweep, the two shape
-# studies, the block on a slope, the 200-body packing and the walled and periodic triaxial runs.
-skip='^(real scan abraded to 30 %|the shape at a mass loss depends neither|study of a sphere: no concave vertex|study outputs: tables|block on an inclined wall|frictionless undamped packing of 200 bodies|triaxial on level-set spheres|triaxial: a run stopped mid-shear|periodic triaxial on spheres|periodic triaxial: stopped mid-shear)'
+# Unit tests left out: a minute or more each under the sanitizers (times in docs/validation.md);
+# the same code runs under them in the faster abrasion, APSS, study-config and [dem] tests and in
+# fuzz_checkpoint. Prefixes of the Catch2 names, joined into one ctest regex.
+skip_tests=(
+  'real scan abraded to 30 %' 'the shape at a mass loss depends neither' 'study of a sphere: no concave vertex'
+  'study outputs: tables' 'block on an inclined wall' 'frictionless undamped packing of 200 bodies'
+  'triaxial on level-set spheres' 'triaxial: a run stopped mid-shear' 'periodic triaxial on spheres'
+  'periodic triaxial: stopped mid-shear' 'triaxial resume: damaged outputs'
+  'study: two levels end to end' 'study: a reused abrasion folder' 'study: levels side by side'
+  'study: stopped in the second level'
+  'APSS: the neck of two merged spheres' 'APSS: an ellipsoid' 'APSS: the same curvatures for 1 and 2'
+  'APSS: a sphere of radius R' 'ellipsoid: F and E rise' 'same forces whatever the body order'
+  'a stop in the middle of a parallel batch' 'the damping keys change a real run'
+  'real scans: level set agrees with the exact polyhedral')
+skip="^($(IFS='|'; echo "${skip_tests[*]}"))"
 ctest --output-on-failure -j "$jobs" --timeout 900 -L unit -E "$skip"
 if [ "$seconds" != 0 ]; then ctest --output-on-failure -j "$jobs" -L fuzz; fi
