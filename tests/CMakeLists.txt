@@ -22,6 +22,7 @@ add_executable(lsgrain_tests
   test_dem_shape.cpp
   test_dem_rigid_body.cpp
   test_dem_broad_phase.cpp
+  test_dem_node_lists.cpp
   test_dem_contact.cpp
   test_dem_simulation.cpp
   test_dem_vtk.cpp
@@ -149,7 +150,8 @@ if(TARGET lsgrain_python)
   set_tests_properties(long:python.pip_install PROPERTIES LABELS "long;python;install" SKIP_RETURN_CODE 77 TIMEOUT 1800)
 endif()
 # LIGGGHTS with our styles against our engine (issue 16), on 1, 2 and 4 MPI ranks
-# (--oversubscribe: this machine has 2 cores; OMPI_ALLOW_RUN_AS_ROOT: CI runs as root).
+# (--oversubscribe: this machine has 2 cores; mpi_yield_when_idle: ranks beyond the cores yield
+# instead of spinning, 4 ranks 6.6x faster here; OMPI_ALLOW_RUN_AS_ROOT: CI runs as root).
 if(LSGRAIN_HAVE_LIGGGHTS)
   add_executable(test_liggghts liggghts/test_liggghts.cpp liggghts/liggghts_session.cpp)
   target_link_libraries(test_liggghts PRIVATE lsgrain::liggghts)
@@ -173,7 +175,7 @@ if(LSGRAIN_HAVE_LIGGGHTS)
   set_tests_properties(liggghts.agree PROPERTIES FIXTURES_REQUIRED liggghts_packing)
   add_test(NAME liggghts.settings COMMAND $<TARGET_FILE:test_liggghts> settings)
   set_tests_properties(liggghts.settings liggghts.pair.np1 liggghts.pair.np2 liggghts.packing.np1 liggghts.packing.np2 liggghts.packing.np4 liggghts.agree
-                       PROPERTIES LABELS liggghts ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+                       PROPERTIES LABELS liggghts ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1")
 else()
   message(STATUS "lsgrain: the LIGGGHTS tests are skipped: LIGGGHTS or MPI not found")
 endif()

@@ -115,3 +115,49 @@ TEST_CASE("Shape nodes are deterministic for a seed, bad options are refused", "
     o.nodes = 3;
     CHECK_THROWS_WITH(lsgrain::validate(o), Catch::Contains("node count"));
 }
+
+TEST_CASE("Shape sampling through its block table equals the accessor's trilinear, in the band, in tiles and off the box", "[dem]")
+{
+    openvdb::initialize();
+    const double R = 0.02, dx = R / 25;  // interior tiles: the solid core holds whole 8^3 blocks without leaves
+    auto g = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(float(R), openvdb::Vec3f(0.0004f, 0, -0.0002f), float(dx), 3.0f);
+    const lsgrain::Shape s = lsgrain::Shape::fromLevelSet(*g, {kRho, 200, 1});
+    auto acc = s.grid().getConstUnsafeAccessor();
+    const openvdb::FloatGrid::ConstAccessor ref = s.grid().getConstAccessor();
+    int inBand = 0, inTile = 0, outside = 0, mismatch = 0;
+    std::uint64_t state = 12345;
+    auto U = [&state] { state = state * 6364136223846793005ull + 1442695040888963407ull; return double(state >> 11) * 0x1.0p-53; };
+    for (int k = 0; k < 20000; ++k) {
+        // index-space points over 1.6 R around the sphere: band, interior tiles and beyond the leaves' box
+        const Eigen::Vector3d ijk = s.indexOffset() + (1.6 * R / dx) * Eigen::Vector3d(2 * U() - 1, 2 * U() - 1, 2 * U() - 1);
+        double phi;
+        Eigen::Vector3d gi;
+        const bool active = lsgrain::sampleIndex(s, acc, ijk, phi, gi);
+        // The independent computation: the 8 corners read one by one through OpenVDB's accessor.
+        const openvdb::Coord c0(int(std::floor(ijk.x())), int(std::floor(ijk.y())), int(std::floor(ijk.z())));
+        double v[2][2][2];
+        bool on = false;
+        for (int i = 0; i < 2; ++i)
+            for (int j = 0; j < 2; ++j)
+                for (int l = 0; l < 2; ++l) {
+                    const openvdb::Coord c = c0.offsetBy(i, j, l);
+                    v[i][j][l] = ref.getValue(c);
+                    on |= ref.isValueOn(c);
+                }
+        const double fx = ijk.x() - c0.x(), fy = ijk.y() - c0.y(), fz = ijk.z() - c0.z();
+        double expect = 0;
+        for (int i = 0; i < 2; ++i)
+            for (int j = 0; j < 2; ++j)
+                for (int l = 0; l < 2; ++l) expect += v[i][j][l] * (i ? fx : 1 - fx) * (j ? fy : 1 - fy) * (l ? fz : 1 - fz);
+        if (!on) expect = v[0][0][0];  // off the band the sample is the corner's background value
+        (on ? inBand : expect < 0 ? inTile : outside) += 1;
+        // 1e-6 voxel: the interpolant's two orders of summation differ by rounding only (~1e-16 m)
+        if (active != on || std::abs(phi - expect) > 1e-6 * dx) ++mismatch;
+    }
+    std::printf("Shape block sampling: %d samples in the band, %d in interior tiles, %d outside, %d differ from the accessor\n",
+                inBand, inTile, outside, mismatch);
+    CHECK(mismatch == 0);
+    CHECK(inBand > 500);   // each kind of region was sampled (the band is ~7 % of the cube's volume)
+    CHECK(inTile > 500);
+    CHECK(outside > 500);
+}

@@ -14,7 +14,7 @@ printf '[shapes]\nfiles = ["shapes/ballast_000.stl"]\ncopies = 8\nnodes = 200\nr
 printf '[shear]\nstrain_rate = 0.0015\naxial_strain = 0.03\n[specimen]\nsolid_fraction = 0.04\n[contact]\nmode = "deepest"\nrestitution = 0.5\n' >> run.toml
 printf '[output]\nevery = 100\ncheckpoint_every = 100000\n[integration]\ndensity_scaling = 100.0\n' >> run.toml
 if [ -n "$drv" ]; then
-  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 OMPI_MCA_mpi_yield_when_idle=1
   prefix="lsgrain-liggghts: "
   mpirun -np 2 "$drv" triaxial run.toml --out run --progress-every 1 > out.log 2> err.log; rc=$?
 else

@@ -108,7 +108,7 @@ expect_error "a wall-only key" 'wf.toml: contact.wall_friction: a periodic cell 
 sed -e 's/^kind = "periodic"/kind = "cylinder"/' cell.toml > kind.toml
 expect_error "an unknown boundary" "kind.toml: boundary.kind: unknown value 'cylinder'" kind "$bin" triaxial kind.toml --out kind
 if [ -n "$drv" ] && [ -x "$drv" ]; then
-  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 OMPI_MCA_mpi_yield_when_idle=1
   mpirun -np 1 "$drv" triaxial cell.toml --out lig > lig.log 2>&1; rc=$?  # mpirun adds its own lines: count the errors
   n=$(grep -c "error:" lig.log)
   if [ $rc -ne 0 ] && [ "$n" -eq 1 ] && grep -q "runs on lsgrain's own engine only" lig.log && [ ! -e lig ]; then ok "lsgrain-liggghts: exit $rc, $(grep 'error:' lig.log)"

@@ -7,7 +7,7 @@
 #   triaxial.sh LSGRAIN LSGRAIN_LIGGGHTS SOURCE_DIR WORK_DIR
 set -uo pipefail
 cli=$1 drv=$2 src=$3 work=$4
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 OMPI_MCA_mpi_yield_when_idle=1
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 fail=0
 say() { echo "$1 $2"; [ "$1" = ok ] || fail=1; }

@@ -12,6 +12,16 @@ double bodyMotion(const Body& b, double boundingRadius, const Eigen::Vector3d& x
     return (b.x - x0).norm() + angle * boundingRadius;
 }
 
+double relativeMotion(const Body& a, double radiusA, const Eigen::Vector3d& xa0, const Eigen::Quaterniond& qa0, const Body& b,
+                      const Eigen::Vector3d& xb0, const Eigen::Quaterniond& qb0)
+{
+    // a's body frame -> b's body frame: y_b = q_rel y_a + t, q_rel = qb^-1 qa, t = qb^-1 (xa - xb).
+    const Eigen::Vector3d t = b.q.conjugate() * (a.x - b.x), t0 = qb0.conjugate() * (xa0 - xb0);
+    const Eigen::Quaterniond d = (qb0.conjugate() * qa0).conjugate() * (b.q.conjugate() * a.q);
+    const double angle = 2 * std::atan2(d.vec().norm(), std::abs(d.w()));
+    return (t - t0).norm() + angle * radiusA;
+}
+
 ContactEvaluation evaluateBodyPair(const Shape& sa, const Body& A, const Pose& pa, const Shape& sb, const Body& B, const Pose& pb,
                                    const ContactLaw& law, const PairContactOptions& o, double dt, NodeCache& c, ContactHistory& history)
 {
@@ -22,23 +32,30 @@ ContactEvaluation evaluateBodyPair(const Shape& sa, const Body& A, const Pose& p
     // One-direction rule: the smaller body's nodes; equal radii: the smaller centroid (x, y, z).
     const bool firstMaster = sa.boundingRadius() != sb.boundingRadius() ? sa.boundingRadius() < sb.boundingRadius()
                                                                          : std::lexicographical_compare(A.x.data(), A.x.data() + 3, B.x.data(), B.x.data() + 3);
-    double moved = c.nearValid ? bodyMotion(A, sa.boundingRadius(), c.xa0, c.qa0) + bodyMotion(B, sb.boundingRadius(), c.xb0, c.qb0) : 1e300;
-    if (!o.bothDirections && c.firstIsMaster != firstMaster) moved = 1e300;  // the other body's nodes now
-    if (moved > 0.9 * margin) {
+    // How far a's nodes moved in b's frame (and b's in a's) since the lists were built: the lesser of
+    // the relative and the summed absolute motions, both bounds (a sheared packing moves together).
+    const bool listA = o.bothDirections || firstMaster, listB = o.bothDirections || !firstMaster;
+    double movedA = 1e300, movedB = 1e300;
+    if (c.nearValid && (o.bothDirections || c.firstIsMaster == firstMaster)) {
+        const double absolute = bodyMotion(A, sa.boundingRadius(), c.xa0, c.qa0) + bodyMotion(B, sb.boundingRadius(), c.xb0, c.qb0);
+        movedA = std::min(absolute, relativeMotion(A, sa.boundingRadius(), c.xa0, c.qa0, B, c.xb0, c.qb0));
+        movedB = std::min(absolute, relativeMotion(B, sb.boundingRadius(), c.xb0, c.qb0, A, c.xa0, c.qa0));
+    }
+    if ((listA && movedA > 0.9 * margin) || (listB && movedB > 0.9 * margin)) {
         c.firstIsMaster = firstMaster;
         c.nearA.clear(), c.nearB.clear();
-        if (o.bothDirections || firstMaster) e.samples += nearNodesInShape(sa, pa, sb, pb, accB, margin, c.nearA);
-        if (o.bothDirections || !firstMaster) e.samples += nearNodesInShape(sb, pb, sa, pa, accA, margin, c.nearB);
+        if (listA) e.samples += nearNodesInShape(sa, pa, sb, pb, accB, margin, c.nearA);
+        if (listB) e.samples += nearNodesInShape(sb, pb, sa, pa, accA, margin, c.nearB);
         c.xa0 = A.x, c.qa0 = A.q, c.xb0 = B.x, c.qb0 = B.q, c.nearValid = true;
         ++e.rebuilds;
-        moved = 0;
+        movedA = movedB = 0;
     }
     // phi changes no faster than the motion (1.2: slack for the trilinear interpolant's slope)
-    const double reach = 1.2 * moved + 1e-12 * margin;
+    const double reachA = 1.2 * (listA ? movedA : 0) + 1e-12 * margin, reachB = 1.2 * (listB ? movedB : 0) + 1e-12 * margin;
     const Eigen::Vector3d centre = 0.5 * (A.x + B.x);
     NodeSums ab, ba;
-    e.samples += nodesInShape(sa, pa, sb, pb, accB, c.nearA, reach, weight, centre, ab);
-    e.samples += nodesInShape(sb, pb, sa, pa, accA, c.nearB, reach, weight, centre, ba);
+    e.samples += nodesInShape(sa, pa, sb, pb, accB, c.nearA, reachA, weight, centre, ab);
+    e.samples += nodesInShape(sb, pb, sa, pa, accA, c.nearB, reachB, weight, centre, ba);
     e.geometry = o.bothDirections ? combinePair(ab, ba, centre) : firstMaster ? oneDirection(ab, true, centre) : oneDirection(ba, false, centre);
     const Eigen::Vector3d& p = e.geometry.point;
     const Eigen::Vector3d vRel = A.v + A.w.cross(p - A.x) - (B.v + B.w.cross(p - B.x));

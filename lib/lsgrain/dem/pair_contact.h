@@ -53,6 +53,11 @@ struct ContactLoads {
 
 /// Bound on how far any point of a body (bounding radius r) moved since pose (x0, q0): m.
 double bodyMotion(const Body& b, double boundingRadius, const Eigen::Vector3d& x0, const Eigen::Quaterniond& q0);
+/// Bound on how far any point of body a (bounding radius radiusA) moved in body b's frame since the
+/// poses (xa0, qa0) and (xb0, qb0): the change of a's position in b's frame plus the change of the
+/// relative rotation times radiusA. m. Unit quaternions.
+double relativeMotion(const Body& a, double radiusA, const Eigen::Vector3d& xa0, const Eigen::Quaterniond& qa0, const Body& b,
+                      const Eigen::Vector3d& xb0, const Eigen::Quaterniond& qb0);
 
 /// Body a against body b. pa, pb: the bodies' poses (x, R of q).
 ContactEvaluation evaluateBodyPair(const Shape& sa, const Body& A, const Pose& pa, const Shape& sb, const Body& B, const Pose& pb,

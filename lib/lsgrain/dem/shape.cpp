@@ -167,7 +167,26 @@ Shape Shape::fromLevelSet(const openvdb::FloatGrid& grid, const ShapeOptions& o)
     };
     s.b_ = toIndex(Eigen::Vector3d::Zero());
     for (int k = 0; k < 3; ++k) s.A_.col(k) = toIndex(Eigen::Vector3d::Unit(k)) - s.b_;  // the map is affine
+    s.buildBlocks();
     return s;
+}
+
+void Shape::buildBlocks()
+{
+    const openvdb::FloatTree& tree = grid_->tree();
+    openvdb::CoordBBox box;
+    if (!tree.evalLeafBoundingBox(box)) return;  // no leaves: every sample goes through the accessor
+    for (int a = 0; a < 3; ++a) blockLo_[a] = box.min()[a] >> 3, blockDims_[a] = (box.max()[a] >> 3) - blockLo_[a] + 1;
+    blocks_.assign(std::size_t(blockDims_[0]) * std::size_t(blockDims_[1]) * std::size_t(blockDims_[2]), Block{});
+    openvdb::FloatGrid::ConstAccessor acc = grid_->getConstAccessor();
+    for (int i = 0; i < blockDims_[0]; ++i)
+        for (int j = 0; j < blockDims_[1]; ++j)
+            for (int k = 0; k < blockDims_[2]; ++k) {
+                const openvdb::Coord origin((blockLo_[0] + i) * 8, (blockLo_[1] + j) * 8, (blockLo_[2] + k) * 8);
+                Block& b = blocks_[(std::size_t(i) * std::size_t(blockDims_[1]) + std::size_t(j)) * std::size_t(blockDims_[2]) + std::size_t(k)];
+                if (const auto* leaf = acc.probeConstLeaf(origin)) b.values = leaf->buffer().data(), b.mask = &leaf->getValueMask();
+                else b.tile = acc.getValue(origin), b.tileActive = acc.isValueOn(origin);  // a tile (or the background) fills the block
+            }
 }
 
 bool sampleShape(const Shape& shape, ShapeAccessor& acc, const Eigen::Vector3d& y, double& phi, Eigen::Vector3d& gradient,
@@ -180,26 +199,36 @@ bool sampleShape(const Shape& shape, ShapeAccessor& acc, const Eigen::Vector3d& 
     return active;
 }
 
-bool sampleIndex(const Shape&, ShapeAccessor& acc, const Eigen::Vector3d& ijk, double& phi, Eigen::Vector3d& gradient, bool insideOnly)
+bool sampleIndex(const Shape& shape, ShapeAccessor& acc, const Eigen::Vector3d& ijk, double& phi, Eigen::Vector3d& gradient, bool insideOnly)
 {
     const openvdb::Coord c0(int(std::floor(ijk.x())), int(std::floor(ijk.y())), int(std::floor(ijk.z())));
     const double fx = ijk.x() - c0.x(), fy = ijk.y() - c0.y(), fz = ijk.z() - c0.z();
     double v[2][2][2];
     bool active = false;
     const int lx = c0.x() & 7, ly = c0.y() & 7, lz = c0.z() & 7;
-    const openvdb::FloatTree::LeafNodeType* leaf = (lx < 7 && ly < 7 && lz < 7) ? acc.probeConstLeaf(c0) : nullptr;
-    if (leaf) {  // the 8 corners in one leaf (2/3 of the time): read its buffer directly
-        const float* data = leaf->buffer().data();
-        const auto& mask = leaf->getValueMask();
+    const Shape::Block* b = shape.block(c0.x(), c0.y(), c0.z());
+    if (b && b->values && lx < 7 && ly < 7 && lz < 7) {  // the 8 corners in one leaf (2/3 of the time)
         const openvdb::Index o0 = openvdb::Index((lx << 6) | (ly << 3) | lz);
         for (int i = 0; i < 2; ++i)
             for (int j = 0; j < 2; ++j)
                 for (int k = 0; k < 2; ++k) {
                     const openvdb::Index o = o0 + openvdb::Index((i << 6) | (j << 3) | k);
-                    v[i][j][k] = data[o];
-                    active |= mask.isOn(o);
+                    v[i][j][k] = b->values[o];
+                    active |= b->mask->isOn(o);
                 }
-    } else {
+    } else if (b && shape.block(c0.x() + 1, c0.y() + 1, c0.z() + 1)) {  // corners in up to 8 blocks, all in the table
+        for (int i = 0; i < 2; ++i)
+            for (int j = 0; j < 2; ++j)
+                for (int k = 0; k < 2; ++k) {
+                    const int x = c0.x() + i, y = c0.y() + j, z = c0.z() + k;
+                    const Shape::Block& bc = *shape.block(x, y, z);
+                    if (bc.values) {
+                        const openvdb::Index o = openvdb::Index(((x & 7) << 6) | ((y & 7) << 3) | (z & 7));
+                        v[i][j][k] = bc.values[o];
+                        active |= bc.mask->isOn(o);
+                    } else v[i][j][k] = bc.tile, active |= bc.tileActive;
+                }
+    } else {  // off the table's box: through the accessor
         for (int i = 0; i < 2; ++i)
             for (int j = 0; j < 2; ++j)
                 for (int k = 0; k < 2; ++k) {

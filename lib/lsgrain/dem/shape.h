@@ -56,7 +56,25 @@ public:
     const Eigen::Vector3d& indexOffset() const { return b_; }
     double voxelSize() const { return dx_; }  ///< m
 
+    /// The grid's 8^3 blocks over its leaves' bounding box, for sampling without tree traversal:
+    /// per block its leaf's values and active mask, or (no leaf) the tile value that fills it.
+    struct Block {
+        const float* values = nullptr;                                    ///< 512 voxels, or null
+        const openvdb::FloatTree::LeafNodeType::NodeMaskType* mask = nullptr;
+        float tile = 0;                                                   ///< m, where values is null
+        bool tileActive = false;
+    };
+    /// The block holding index coordinate (i, j, k), or null outside the leaves' bounding box.
+    const Block* block(int i, int j, int k) const
+    {
+        const int bi = (i >> 3) - blockLo_[0], bj = (j >> 3) - blockLo_[1], bk = (k >> 3) - blockLo_[2];
+        if (unsigned(bi) >= unsigned(blockDims_[0]) || unsigned(bj) >= unsigned(blockDims_[1]) || unsigned(bk) >= unsigned(blockDims_[2]))
+            return nullptr;
+        return &blocks_[(std::size_t(bi) * std::size_t(blockDims_[1]) + std::size_t(bj)) * std::size_t(blockDims_[2]) + std::size_t(bk)];
+    }
+
 private:
+    void buildBlocks();
     openvdb::FloatGrid::ConstPtr grid_;
     Eigen::Matrix3d R_ = Eigen::Matrix3d::Identity(), A_ = Eigen::Matrix3d::Identity();
     Eigen::Vector3d b_ = Eigen::Vector3d::Zero();
@@ -65,11 +83,14 @@ private:
     double mass_ = 0, volume_ = 0, radius_ = 0;
     std::vector<SurfaceNode> nodes_;
     std::vector<NodeCluster> clusters_;
+    std::vector<Block> blocks_;  // pointers into grid_'s leaves (shared, never modified)
+    int blockLo_[3] = {0, 0, 0}, blockDims_[3] = {0, 0, 0};
 };
 
 /// Level-set value (m) and gradient (body frame) of `shape` at body-frame point y, by trilinear
-/// interpolation of the 8 voxels around y read through `acc` (one accessor per thread; no dense
-/// copy; the accessor is the unregistered kind, cheap to make per task). Returns false where none of
+/// interpolation of the 8 voxels around y, read from the grid's leaves through Shape::block (no
+/// dense copy of values) or, outside the leaves' bounding box, through `acc` (one accessor per
+/// thread, the unregistered kind, cheap to make per task). Returns false where none of
 /// the 8 voxels is in the narrow band (phi is then the background value, +-band width: a bound).
 using ShapeAccessor = openvdb::FloatGrid::ConstUnsafeAccessor;
 /// The same at index-space position ijk = indexMatrix() * y + indexOffset(); the gradient is in
