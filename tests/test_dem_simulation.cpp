@@ -369,3 +369,34 @@ TEST_CASE("a contact that stiffens beyond what dt allows stops the run before th
     CHECK(msg.find("need dt <") != std::string::npos);
     CHECK(energy < 1.5 * 0.5 * s->mass() * 0.25);  // stopped before the instability added energy
 }
+
+TEST_CASE("stableTimeStep is n kn's limit for a sphere pressed by n nodes, and the bound a step checks", "[dem]")
+{
+    const auto s = test::shapeOf(*test::sphereGrid(0.01), 2000);
+    const double r = s->boundingRadius(), w1 = std::sqrt(4e6 * (1 / s->mass() + r * r / s->principalInertia().minCoeff()));
+    auto pressed = [&](double dt) {  // a node-law sphere resting 0.15 mm into the floor
+        SimulationOptions o;
+        o.dt = dt;
+        auto sim = std::make_unique<Simulation>(std::vector<std::shared_ptr<const Shape>>{s},
+                                                std::make_shared<LinearContactLaw>(LinearLawParams{}), o);
+        Body b;
+        b.x = Eigen::Vector3d(0, 0, 0.01 - 1.5e-4);
+        sim->addBody(b);
+        sim->addWall(Wall{});
+        return sim;
+    };
+    auto probe = pressed(1e-3 * 2 / w1);
+    probe->computeForces();
+    const int nodes = probe->contacts().at(0).nodes;  // the penetrating nodes: stiffness nodes x kn
+    const double limit = probe->stableTimeStep();
+    std::printf("stableTimeStep: %d nodes in the floor, %.6e s against 2/(sqrt(n) omega_1) = %.6e s\n", nodes, limit,
+                2 / (std::sqrt(double(nodes)) * w1));
+    CHECK(nodes > 10);
+    CHECK(limit == Approx(2 / (std::sqrt(double(nodes)) * w1)).epsilon(1e-12));  // node law: k = n kn exactly
+    CHECK_NOTHROW(pressed(0.999 * limit)->computeForces());
+    CHECK_THROWS_WITH(pressed(1.001 * limit)->computeForces(), Catch::Contains("need dt <"));
+    Simulation free({s}, std::make_shared<LinearContactLaw>(LinearLawParams{}), SimulationOptions{});
+    free.addBody(Body{});
+    free.computeForces();
+    CHECK(std::isinf(free.stableTimeStep()));  // nothing touches
+}

@@ -28,10 +28,11 @@ void printOurs(const Options& o, const WallCompression& w, const WallCompression
         std::printf("lsgrain: of the %d p-p contacts %d are seen from one body's nodes only (YADE tests one direction), %d overlap "
                     "less than 5e-4 D\n",
                     r.contactsPP, r.oneSided, r.shallow);
-    std::printf("lsgrain (%s law, %s, %d thread%s): %.3f ms/step, %.0f particle-steps/s, %.0f node samples/step, %.1f node-list builds/step, pairs checked %ld, "
+    std::printf("lsgrain (%s law, %s, %d thread%s): %ld steps in %.2f s, %.3f ms/step, %.0f particle-steps/s, %.0f node samples/step, %.1f node-list builds/step, pairs checked %ld, "
                 "contacts p-p %d / p-w %d, overlap/D mean %.2e max %.2e, engine state %.1f KB/body, RSS: shape %.1f MB, "
                 "bodies+contacts %.1f MB (%.1f KB/body), peak %.0f MB\n",
-                o.mode.c_str(), b.oneDirection ? "one direction" : "both directions", b.threads, b.threads > 1 ? "s" : "", 1e3 * r.seconds / b.steps,
+                o.mode.c_str(), b.oneDirection ? "one direction" : "both directions", b.threads, b.threads > 1 ? "s" : "", w.steps, r.seconds,
+                1e3 * r.seconds / double(w.steps),
                 r.particleStepsPerS, r.samplesPerStep, r.buildsPerStep, r.pairChecks, r.contactsPP, r.contactsPW, r.meanOverlapOverD,
                 r.maxOverlapOverD, r.stateKbPerBody, w.shapeRssMb, r.rssBodiesMb, r.rssBodiesMb * 1024 / b.n, r.peakRssMb);
 }
@@ -45,6 +46,10 @@ void benchDem(const Options& o)
                 "wall speed %.3f m/s, L %.5f -> %.5f m\n",
                 w.shape->volume(), w.yadeVolume, w.shape->mass(), w.shape->nodes().size(), w.activeVoxels, w.gridMb, w.shapeSeconds, w.dt,
                 w.wallSpeed, w.L0, w.Lend);
+    if (w.stableDt > 0)
+        std::printf("%s law: dt %.4e s is half the packing's stability limit %.4e s (its stiffest body at the start; the "
+                    "deepest law's dt would be %.4e s)\n",
+                    o.mode.c_str(), w.dt, w.stableDt, w.ruleDt);
     const WallCompressionRun r = runWallCompression(w, b);
     printOurs(o, w, r);
     if (!o.yade || !yadeAvailable()) {

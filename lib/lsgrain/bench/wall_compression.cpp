@@ -20,7 +20,9 @@ namespace {
 
 constexpr double kBenchD = 0.01;  // m, the superellipsoid's longest extent
 
-std::unique_ptr<Simulation> makeBenchSimulation(const std::shared_ptr<const Shape>& shape, const WallCompressionOptions& o, SimulationOptions& so)
+/// dt: s, 0 for the rule 0.2 sqrt(m/kn); `so` returns the options used.
+std::unique_ptr<Simulation> makeBenchSimulation(const std::shared_ptr<const Shape>& shape, const WallCompressionOptions& o, double dt,
+                                                SimulationOptions& so, double localDamping = 0.2)
 {
     LinearLawParams p;
     p.mode = o.mode;
@@ -28,8 +30,8 @@ std::unique_ptr<Simulation> makeBenchSimulation(const std::shared_ptr<const Shap
     p.knArea = p.ksArea = 4e6 * o.nodes / 3.0e-4;  // traction: the same stiffness spread over ~the surface area
     so.gravity = Eigen::Vector3d(0, 0, -9.81);
     so.friction = 0.5;
-    so.localDamping = 0.2;
-    so.dt = 0.2 * std::sqrt(shape->mass() / 4e6);
+    so.localDamping = localDamping;
+    so.dt = dt > 0 ? dt : 0.2 * std::sqrt(shape->mass() / 4e6);
     so.initialOverlap = 0.2;
     so.nodeMargin = o.margin * kBenchD / 50;
     so.bothDirections = !o.oneDirection;
@@ -73,17 +75,39 @@ WallCompression prepareWallCompression(const WallCompressionOptions& o)
     w.shapeRssMb = w.rssAfterShapeMb - rss0;
     w.activeVoxels = std::size_t(grid->activeVoxelCount()), w.gridMb = double(grid->memUsage()) / 1e6;
 
-    SimulationOptions so;
-    w.sim = makeBenchSimulation(w.shape, o, so);
-    w.dt = so.dt;
     const Eigen::Quaterniond toGrid(w.shape->rotation());
     for (Body& b : bodies) {
         b.q = (b.q * toGrid).normalized();  // YADE's local frame is the grid's; ours is principal
         b.v.setZero();
-        w.sim->addBody(b);
     }
     w.yadeVolume = phi0 * w.L0 * w.L0 * w.L0 / o.n, w.Lend = std::cbrt(o.n * w.yadeVolume / 0.58);
-    w.wallSpeed = (w.L0 - w.Lend) / 2 / (o.steps * so.dt);
+    SimulationOptions so;
+    w.sim = makeBenchSimulation(w.shape, o, 0, so);
+    w.ruleDt = so.dt;
+    if (o.mode != LinearLawParams::Mode::deepest) {
+        // A spring per node: a contact's stiffness is k_n times its penetrating nodes, up to ~100x
+        // one spring on YADE's packing (overlaps to 0.1 D). dt from the packing's own contacts:
+        // half the stability limit of the stiffest body (the margin: its stiffness may grow 4x).
+        SimulationOptions probe;
+        auto sim = makeBenchSimulation(w.shape, o, 1e-6 * w.ruleDt, probe);
+        for (const Body& b : bodies) sim->addBody(b);
+        addCompressingWalls(*sim, w.L0, 0);
+        sim->computeForces();
+        w.stableDt = sim->stableTimeStep();
+        const double dt = std::min(w.ruleDt, 0.5 * w.stableDt);
+        SimulationOptions ro;
+        auto relax = makeBenchSimulation(w.shape, o, dt, ro, 0.9);
+        for (const Body& b : bodies) relax->addBody(b);
+        addCompressingWalls(*relax, w.L0, 0);
+        for (int k = 0; k < o.relaxSteps; ++k) relax->step();
+        for (std::size_t i = 0; i < bodies.size(); ++i) bodies[i] = relax->body(int(i)), bodies[i].v.setZero(), bodies[i].w.setZero();
+        w.sim = makeBenchSimulation(w.shape, o, dt, so);
+    }
+    w.dt = so.dt;
+    for (const Body& b : bodies) w.sim->addBody(b);
+    // The deepest law's wall speed for every law; a law with a smaller dt takes more steps.
+    w.wallSpeed = (w.L0 - w.Lend) / 2 / (o.steps * w.ruleDt);
+    w.steps = long(std::ceil(o.steps * (w.ruleDt / w.dt) - 1e-9));  // the whole compression, 0.50 -> 0.58
     addCompressingWalls(*w.sim, w.L0, w.wallSpeed);
     return w;
 }
@@ -95,9 +119,9 @@ WallCompressionRun runWallCompression(WallCompression& w, const WallCompressionO
     WallCompressionRun r;
     double samples = 0, builds = 0;
     const Stopwatch clock;
-    for (int k = 0; k < o.steps; ++k) sim.step(), samples += double(sim.nodeSamples()), builds += double(sim.nodeListBuilds());
+    for (long k = 0; k < w.steps; ++k) sim.step(), samples += double(sim.nodeSamples()), builds += double(sim.nodeListBuilds());
     r.seconds = clock.seconds();
-    r.samplesPerStep = samples / o.steps, r.buildsPerStep = builds / o.steps, r.pairChecks = sim.pairChecks();
+    r.samplesPerStep = samples / double(w.steps), r.buildsPerStep = builds / double(w.steps), r.pairChecks = sim.pairChecks();
     double ov = 0, ovMax = 0;
     for (const auto& c : sim.contacts()) {
         (!c.withWall() ? r.contactsPP : r.contactsPW) += 1;
@@ -107,7 +131,7 @@ WallCompressionRun runWallCompression(WallCompression& w, const WallCompressionO
     }
     const int contacts = r.contactsPP + r.contactsPW;
     r.meanOverlapOverD = contacts ? ov / contacts / kBenchD : 0.0, r.maxOverlapOverD = ovMax / kBenchD;
-    r.particleStepsPerS = o.n * o.steps / r.seconds;
+    r.particleStepsPerS = double(o.n) * double(w.steps) / r.seconds;
     r.stateKbPerBody = double(sim.memoryBytes()) / o.n / 1024;
     r.rssBodiesMb = currentRssMb() - w.rssAfterShapeMb, r.peakRssMb = peakRssMb();
     return r;

@@ -1,7 +1,8 @@
 // The DEM benchmark: a wall compression of YADE's dense superellipsoid packings
 // (../shared/bench/yade/states), its stage B: particles at rest, gravity, six walls moving in at
 // constant speed so that the solid fraction goes 0.50 -> 0.58 over the run, kn = ks = 4e6 N/m,
-// mu = 0.5, local damping 0.2, dt = 0.2 sqrt(m/kn). The shape is YADE's superellipsoid
+// mu = 0.5, local damping 0.2, dt = 0.2 sqrt(m/kn) (node and traction laws: half the stability
+// limit of the packing's stiffest body at the start, Simulation::stableTimeStep). The shape is YADE's superellipsoid
 // (half-extents D/2 (1, 0.8, 0.6), epsilons 0.5, D = 0.01 m) on a D/50 grid; the contact law the
 // linear one, on the deepest node (the analogue of YADE's ScGeom + CundallStrack) by default.
 // YADE's own LS-DEM runs the same packing and protocol (bench/yade/yade_lsdem_bench.py).
@@ -18,13 +19,14 @@ namespace lsgrain {
 
 struct WallCompressionOptions {
     int n = 100;            ///< packing: 100, 500 or 1000 particles
-    int steps = 300;        ///< the compression spans them
+    int steps = 300;        ///< the compression spans them at the deepest law's dt (a smaller dt: proportionally more)
     int threads = 1;        ///< for yade -j (ours: the caller's TBB limit)
     int nodes = 2000;       ///< surface nodes per shape
     double margin = 1;      ///< node-list margin, voxels
     std::string shared = "../shared";  ///< the folder holding bench/yade
     LinearLawParams::Mode mode = LinearLawParams::Mode::deepest;
     bool oneDirection = false;  ///< one body's nodes per pair (YADE's rule)
+    int relaxSteps = 1000;      ///< node and traction laws: steps relaxing the packing first (walls still, damping 0.9)
 };
 
 /// The packing, shape and simulation, ready to run.
@@ -39,6 +41,9 @@ struct WallCompression {
     double rssAfterShapeMb = 0;
     double yadeVolume = 0;      ///< m^3, a particle's volume in YADE's packing
     double dt = 0, wallSpeed = 0, L0 = 0, Lend = 0;  ///< s, m/s, m (box side at the start and end)
+    long steps = 0;             ///< timed steps: WallCompressionOptions::steps x ruleDt / dt
+    double ruleDt = 0;          ///< s, 0.2 sqrt(m/kn): the deepest law's dt (an upper bound for the others)
+    double stableDt = 0;        ///< s, node and traction laws: the packing's stability limit at the start (dt is half)
 };
 
 /// Reads the packing and builds the rest; throws lsgrain::Error naming a missing or bad state file.

@@ -5,6 +5,7 @@
 
 #include <Eigen/LU>
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <tbb/parallel_for.h>
 
@@ -270,8 +271,7 @@ void Simulation::forces(double dt)
     }
     if (periodic_) modulus_ /= cell_.volume();
     for (std::size_t i = 0; i < bodies_.size(); ++i) {  // a contact too stiff for dt would blow up
-        const Shape& s = shape(bodies_[i].shape);
-        const double r = s.boundingRadius(), w2 = stiffness_[i] * (1 / s.mass() + r * r / s.principalInertia().minCoeff());
+        const double w2 = bodyOmega2(i);
         if (dt_ * dt_ * w2 > 4)
             throw Error("simulation: blow-up at step " + std::to_string(steps_) + ": contacts on body " + std::to_string(i) +
                         " (stiffness " + num(stiffness_[i]) + " N/m) need dt < " + num(2 / std::sqrt(w2)) + " s, dt is " + num(dt_) + " s");
@@ -345,6 +345,20 @@ double Simulation::potentialEnergy() const
     double e = 0;
     for (const Body& b : bodies_) e -= shape(b.shape).mass() * o_.gravity.dot(b.x);
     return e;
+}
+
+double Simulation::bodyOmega2(std::size_t i) const
+{
+    const Shape& s = shape(bodies_[i].shape);
+    const double r = s.boundingRadius();
+    return stiffness_[i] * (1 / s.mass() + r * r / s.principalInertia().minCoeff());
+}
+
+double Simulation::stableTimeStep() const
+{
+    double w2 = 0;
+    for (std::size_t i = 0; i < stiffness_.size(); ++i) w2 = std::max(w2, bodyOmega2(i));
+    return w2 > 0 ? 2 / std::sqrt(w2) : std::numeric_limits<double>::infinity();
 }
 
 std::size_t Simulation::memoryBytes() const

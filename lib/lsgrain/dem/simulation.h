@@ -80,6 +80,10 @@ public:
     long pairChecks() const { return pairs_; }         ///< pairs from the broad phase, last pass
     long nodeListBuilds() const { return nodeListBuilds_; } ///< contacts whose node lists were rebuilt, last pass
     std::size_t memoryBytes() const;   ///< bodies, contacts and node lists (not the shapes)
+    /// s: the largest dt the last force pass's contacts allow, min over bodies of 2 / omega_i with
+    /// omega_i^2 = (sum of its contact stiffnesses) (1/m + r^2/I_min), the bound a step checks;
+    /// +infinity when no body touches. Valid after computeForces() or step().
+    double stableTimeStep() const;
 
     /// Makes the run periodic in `cell` (before the first step, no walls): bodies are wrapped into
     /// it and meet the images of their neighbours across its faces. Body::v is then the velocity
@@ -132,6 +136,7 @@ private:
     void updateContactList();
     void evaluate(Contact& c, double dt) const;
     void forces(double dt);
+    double bodyOmega2(std::size_t i) const;  // 1/s^2, body i on its contacts' stiffness (last pass)
     void deformCell();  // periodic: the flow's step and the wrap into the cell
 
     std::vector<std::shared_ptr<const Shape>> shapes_;
