@@ -47,7 +47,7 @@ void benchDem(const Options& o)
                 w.shape->volume(), w.yadeVolume, w.shape->mass(), w.shape->nodes().size(), w.activeVoxels, w.gridMb, w.shapeSeconds, w.dt,
                 w.wallSpeed, w.L0, w.Lend);
     if (w.stableDt > 0)
-        std::printf("%s law: dt %.4e s is half the packing's stability limit %.4e s (its stiffest body at the start; the "
+        std::printf("%s law: dt %.4e s is a quarter of the packing's stability limit %.4e s (its stiffest body at the start; the "
                     "deepest law's dt would be %.4e s)\n",
                     o.mode.c_str(), w.dt, w.stableDt, w.ruleDt);
     const WallCompressionRun r = runWallCompression(w, b);

@@ -86,15 +86,16 @@ WallCompression prepareWallCompression(const WallCompressionOptions& o)
     w.ruleDt = so.dt;
     if (o.mode != LinearLawParams::Mode::deepest) {
         // A spring per node: a contact's stiffness is k_n times its penetrating nodes, up to ~100x
-        // one spring on YADE's packing (overlaps to 0.1 D). dt from the packing's own contacts:
-        // half the stability limit of the stiffest body (the margin: its stiffness may grow 4x).
+        // one spring on YADE's packing (overlaps to 0.1 D). dt from the packing's own contacts: a
+        // quarter of the stiffest body's stability limit (its stiffness may grow 16x during the
+        // compression; with half, one body of the 100-particle packing outgrew 4x at step 1025).
         SimulationOptions probe;
         auto sim = makeBenchSimulation(w.shape, o, 1e-6 * w.ruleDt, probe);
         for (const Body& b : bodies) sim->addBody(b);
         addCompressingWalls(*sim, w.L0, 0);
         sim->computeForces();
         w.stableDt = sim->stableTimeStep();
-        const double dt = std::min(w.ruleDt, 0.5 * w.stableDt);
+        const double dt = std::min(w.ruleDt, 0.25 * w.stableDt);
         SimulationOptions ro;
         auto relax = makeBenchSimulation(w.shape, o, dt, ro, 0.9);
         for (const Body& b : bodies) relax->addBody(b);

@@ -1,8 +1,8 @@
 // The DEM benchmark: a wall compression of YADE's dense superellipsoid packings
 // (../shared/bench/yade/states), its stage B: particles at rest, gravity, six walls moving in at
 // constant speed so that the solid fraction goes 0.50 -> 0.58 over the run, kn = ks = 4e6 N/m,
-// mu = 0.5, local damping 0.2, dt = 0.2 sqrt(m/kn) (node and traction laws: half the stability
-// limit of the packing's stiffest body at the start, Simulation::stableTimeStep). The shape is YADE's superellipsoid
+// mu = 0.5, local damping 0.2, dt = 0.2 sqrt(m/kn) (node and traction laws: a quarter of the
+// stability limit of the packing's stiffest body at the start, Simulation::stableTimeStep). The shape is YADE's superellipsoid
 // (half-extents D/2 (1, 0.8, 0.6), epsilons 0.5, D = 0.01 m) on a D/50 grid; the contact law the
 // linear one, on the deepest node (the analogue of YADE's ScGeom + CundallStrack) by default.
 // YADE's own LS-DEM runs the same packing and protocol (bench/yade/yade_lsdem_bench.py).
@@ -43,7 +43,7 @@ struct WallCompression {
     double dt = 0, wallSpeed = 0, L0 = 0, Lend = 0;  ///< s, m/s, m (box side at the start and end)
     long steps = 0;             ///< timed steps: WallCompressionOptions::steps x ruleDt / dt
     double ruleDt = 0;          ///< s, 0.2 sqrt(m/kn): the deepest law's dt (an upper bound for the others)
-    double stableDt = 0;        ///< s, node and traction laws: the packing's stability limit at the start (dt is half)
+    double stableDt = 0;        ///< s, node and traction laws: the packing's stability limit at the start (dt is a quarter)
 };
 
 /// Reads the packing and builds the rest; throws lsgrain::Error naming a missing or bad state file.
