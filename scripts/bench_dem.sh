@@ -3,7 +3,7 @@
 # N = 100, 500, 1000 on 1 and 2 threads; per (N, threads) one YADE LS-DEM run (deepest law, 2000
 # nodes) in the same invocation as ours, then our deepest and node laws at 2000 and 1000 nodes,
 # each as a ratio to that YADE run. Prints a Markdown table (and the raw lines to OUT.log).
-#   scripts/bench_dem.sh [LSGRAIN] [OUT]   (defaults: build/apps/lsgrain/lsgrain, bench_dem)
+#   [THREADS="1 2"] scripts/bench_dem.sh [LSGRAIN] [OUT]   (defaults: build/apps/lsgrain/lsgrain, bench_dem)
 set -euo pipefail
 cli=${1:-build/apps/lsgrain/lsgrain} out=${2:-bench_dem}
 : > "$out.log"
@@ -18,7 +18,7 @@ row() {  # N threads law nodes yade-particle-steps/s, from our line
   echo "| $2 | $3 | $4 | $5 | $steps | $ms | $pss | $(awk -v a="$pss" -v b="$6" 'BEGIN {printf "%.1f", a / b}') | $kb | $rss |"
 }
 for n in 100 500 1000; do
-  for t in 1 2; do
+  for t in ${THREADS:-1 2}; do
     log=$("$cli" bench dem --n $n --threads $t 2>&1) || { echo "bench failed: $log" >&2; exit 1; }
     echo "$log" >> "$out.log"
     yade=$(grep '^YADE LS-DEM' <<<"$log")
