@@ -97,7 +97,7 @@ TEST_CASE("a kept node list gives the same contact bits as one built afresh at e
         CHECK(differ == 0);
         CHECK(touching > 100);                     // the overlap came and went
         CHECK(touching < 400);
-        CHECK(rebuilds < 200);                     // the shared motion alone (0.34 mm and 3 mrad a step) moves
+        CHECK(rebuilds < 200);                     // the shared motion alone (0.32 mm and 3 mrad a step) moves
                                                    // each body more than the margin: absolute motion rebuilds every step
         CHECK(keptSamples < freshSamples / 2);     // and the kept list samples far fewer nodes
     }

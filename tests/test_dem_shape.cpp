@@ -151,8 +151,9 @@ TEST_CASE("Shape sampling through its block table equals the accessor's trilinea
                 for (int l = 0; l < 2; ++l) expect += v[i][j][l] * (i ? fx : 1 - fx) * (j ? fy : 1 - fy) * (l ? fz : 1 - fz);
         if (!on) expect = v[0][0][0];  // off the band the sample is the corner's background value
         (on ? inBand : expect < 0 ? inTile : outside) += 1;
-        // 1e-6 voxel: the interpolant's two orders of summation differ by rounding only (~1e-16 m)
-        if (active != on || std::abs(phi - expect) > 1e-6 * dx) ++mismatch;
+        // 1e-12 voxel (8e-16 m): the two orders of summation differ by rounding only, ~1e-18 m on
+        // values of at most the band width (2.4e-3 m)
+        if (active != on || std::abs(phi - expect) > 1e-12 * dx) ++mismatch;
     }
     std::printf("Shape block sampling: %d samples in the band, %d in interior tiles, %d outside, %d differ from the accessor\n",
                 inBand, inTile, outside, mismatch);

@@ -20,7 +20,7 @@ namespace {
 
 constexpr double kBenchD = 0.01;  // m, the superellipsoid's longest extent
 
-/// dt: s, 0 for the rule 0.2 sqrt(m/kn); `so` returns the options used.
+/// dt: s; `so` returns the options used.
 std::unique_ptr<Simulation> makeBenchSimulation(const std::shared_ptr<const Shape>& shape, const WallCompressionOptions& o, double dt,
                                                 SimulationOptions& so, double localDamping = 0.2)
 {
@@ -31,7 +31,7 @@ std::unique_ptr<Simulation> makeBenchSimulation(const std::shared_ptr<const Shap
     so.gravity = Eigen::Vector3d(0, 0, -9.81);
     so.friction = 0.5;
     so.localDamping = localDamping;
-    so.dt = dt > 0 ? dt : 0.2 * std::sqrt(shape->mass() / 4e6);
+    so.dt = dt;
     so.initialOverlap = 0.2;
     so.nodeMargin = o.margin * kBenchD / 50;
     so.bothDirections = !o.oneDirection;
@@ -81,35 +81,32 @@ WallCompression prepareWallCompression(const WallCompressionOptions& o)
         b.v.setZero();
     }
     w.yadeVolume = phi0 * w.L0 * w.L0 * w.L0 / o.n, w.Lend = std::cbrt(o.n * w.yadeVolume / 0.58);
-    SimulationOptions so;
-    w.sim = makeBenchSimulation(w.shape, o, 0, so);
-    w.ruleDt = so.dt;
+    w.ruleDt = 0.2 * std::sqrt(w.shape->mass() / 4e6);
+    w.dt = w.ruleDt;
+    auto packing = [&](double dt, double damping, double wallSpeed) {  // the bodies as they are now, six walls
+        SimulationOptions so;
+        auto sim = makeBenchSimulation(w.shape, o, dt, so, damping);
+        for (const Body& b : bodies) sim->addBody(b);
+        addCompressingWalls(*sim, w.L0, wallSpeed);
+        return sim;
+    };
     if (o.mode != LinearLawParams::Mode::deepest) {
         // A spring per node: a contact's stiffness is k_n times its penetrating nodes, up to ~100x
         // one spring on YADE's packing (overlaps to 0.1 D). dt from the packing's own contacts: a
         // quarter of the stiffest body's stability limit (its stiffness may grow 16x during the
         // compression; with half, one body of the 100-particle packing outgrew 4x at step 1025).
-        SimulationOptions probe;
-        auto sim = makeBenchSimulation(w.shape, o, 1e-6 * w.ruleDt, probe);
-        for (const Body& b : bodies) sim->addBody(b);
-        addCompressingWalls(*sim, w.L0, 0);
-        sim->computeForces();
-        w.stableDt = sim->stableTimeStep();
-        const double dt = std::min(w.ruleDt, 0.25 * w.stableDt);
-        SimulationOptions ro;
-        auto relax = makeBenchSimulation(w.shape, o, dt, ro, 0.9);
-        for (const Body& b : bodies) relax->addBody(b);
-        addCompressingWalls(*relax, w.L0, 0);
+        auto probe = packing(1e-6 * w.ruleDt, 0.2, 0);
+        probe->computeForces();
+        w.stableDt = probe->stableTimeStep();
+        w.dt = std::min(w.ruleDt, 0.25 * w.stableDt);
+        auto relax = packing(w.dt, 0.9, 0);
         for (int k = 0; k < o.relaxSteps; ++k) relax->step();
         for (std::size_t i = 0; i < bodies.size(); ++i) bodies[i] = relax->body(int(i)), bodies[i].v.setZero(), bodies[i].w.setZero();
-        w.sim = makeBenchSimulation(w.shape, o, dt, so);
     }
-    w.dt = so.dt;
-    for (const Body& b : bodies) w.sim->addBody(b);
     // The deepest law's wall speed for every law; a law with a smaller dt takes more steps.
     w.wallSpeed = (w.L0 - w.Lend) / 2 / (o.steps * w.ruleDt);
     w.steps = long(std::ceil(o.steps * (w.ruleDt / w.dt) - 1e-9));  // the whole compression, 0.50 -> 0.58
-    addCompressingWalls(*w.sim, w.L0, w.wallSpeed);
+    w.sim = packing(w.dt, 0.2, w.wallSpeed);
     return w;
 }
 

@@ -35,13 +35,13 @@ ContactEvaluation evaluateBodyPair(const Shape& sa, const Body& A, const Pose& p
     // How far a's nodes moved in b's frame (and b's in a's) since the lists were built: the lesser of
     // the relative and the summed absolute motions, both bounds (a sheared packing moves together).
     const bool listA = o.bothDirections || firstMaster, listB = o.bothDirections || !firstMaster;
-    double movedA = 1e300, movedB = 1e300;
+    double movedA = listA ? 1e300 : 0, movedB = listB ? 1e300 : 0;  // a list not in use stays empty
     if (c.nearValid && (o.bothDirections || c.firstIsMaster == firstMaster)) {
         const double absolute = bodyMotion(A, sa.boundingRadius(), c.xa0, c.qa0) + bodyMotion(B, sb.boundingRadius(), c.xb0, c.qb0);
-        movedA = std::min(absolute, relativeMotion(A, sa.boundingRadius(), c.xa0, c.qa0, B, c.xb0, c.qb0));
-        movedB = std::min(absolute, relativeMotion(B, sb.boundingRadius(), c.xb0, c.qb0, A, c.xa0, c.qa0));
+        if (listA) movedA = std::min(absolute, relativeMotion(A, sa.boundingRadius(), c.xa0, c.qa0, B, c.xb0, c.qb0));
+        if (listB) movedB = std::min(absolute, relativeMotion(B, sb.boundingRadius(), c.xb0, c.qb0, A, c.xa0, c.qa0));
     }
-    if ((listA && movedA > 0.9 * margin) || (listB && movedB > 0.9 * margin)) {
+    if (movedA > 0.9 * margin || movedB > 0.9 * margin) {
         c.firstIsMaster = firstMaster;
         c.nearA.clear(), c.nearB.clear();
         if (listA) e.samples += nearNodesInShape(sa, pa, sb, pb, accB, margin, c.nearA);
@@ -51,7 +51,7 @@ ContactEvaluation evaluateBodyPair(const Shape& sa, const Body& A, const Pose& p
         movedA = movedB = 0;
     }
     // phi changes no faster than the motion (1.2: slack for the trilinear interpolant's slope)
-    const double reachA = 1.2 * (listA ? movedA : 0) + 1e-12 * margin, reachB = 1.2 * (listB ? movedB : 0) + 1e-12 * margin;
+    const double reachA = 1.2 * movedA + 1e-12 * margin, reachB = 1.2 * movedB + 1e-12 * margin;
     const Eigen::Vector3d centre = 0.5 * (A.x + B.x);
     NodeSums ab, ba;
     e.samples += nodesInShape(sa, pa, sb, pb, accB, c.nearA, reachA, weight, centre, ab);

@@ -14,6 +14,14 @@ namespace {
 
 bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
 
+/// 1/s^2: omega^2 = k (1/m + r^2/I_min) of a body of `s` held by stiffness k (N/m) at its bounding
+/// radius (translation and the rotation it can drive); dt < 2/omega keeps it stable.
+double omega2(const Shape& s, double k)
+{
+    const double r = s.boundingRadius();
+    return k * (1 / s.mass() + r * r / s.principalInertia().minCoeff());
+}
+
 std::string bodyName(int b) { return isWallSide(b) ? "wall " + std::to_string(wallOfSide(b)) : "body " + std::to_string(b); }
 
 // Moves x into the cell by whole cells, counting them in k (x + H k stays the same point).
@@ -120,7 +128,7 @@ void Simulation::validateStart()
     const double k = law_->minimumStiffness(aMin);
     for (const Body& b : bodies_) {  // one contact of stiffness k at the bounding radius: translation and rotation
         const Shape& s = shape(b.shape);
-        wMax = std::max(wMax, std::sqrt(k * (1 / s.mass() + s.boundingRadius() * s.boundingRadius() / s.principalInertia().minCoeff())));
+        wMax = std::max(wMax, std::sqrt(omega2(s, k)));
     }
     const double limit = 2 / wMax;
     if (dt_ == 0) dt_ = o_.timeStepFactor * std::sqrt(mMin / k);
@@ -349,9 +357,7 @@ double Simulation::potentialEnergy() const
 
 double Simulation::bodyOmega2(std::size_t i) const
 {
-    const Shape& s = shape(bodies_[i].shape);
-    const double r = s.boundingRadius();
-    return stiffness_[i] * (1 / s.mass() + r * r / s.principalInertia().minCoeff());
+    return omega2(shape(bodies_[i].shape), stiffness_[i]);
 }
 
 double Simulation::stableTimeStep() const
