@@ -97,6 +97,10 @@ set_tests_properties(cli.disk_full PROPERTIES LABELS cli SKIP_RETURN_CODE 77 TIM
 # Progress lines in a batch job's log (stderr a file, --progress-every 1).
 add_test(NAME cli.progress_log COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/progress_log.sh $<TARGET_FILE:lsgrain_cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_progress_log)
 set_tests_properties(cli.progress_log PROPERTIES LABELS cli)
+# A run's ParaView state (scripts/paraview_state.py) loaded and rendered by pvpython; skipped without ParaView.
+add_test(NAME cli.paraview_state COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/paraview_state.sh $<TARGET_FILE:lsgrain_cli>
+         ${PROJECT_SOURCE_DIR}/scripts ${CMAKE_CURRENT_BINARY_DIR}/cli_paraview_state)
+set_tests_properties(cli.paraview_state PROPERTIES LABELS cli SKIP_RETURN_CODE 77 TIMEOUT 300)
 # Headless Blender imports an abraded particle's .vdb and meshes A30.0 (docs/dcc.md); skipped without blender.
 add_test(NAME cli.blender_vdb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/blender_vdb.sh $<TARGET_FILE:lsgrain_cli>
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_blender_vdb)
