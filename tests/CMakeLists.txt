@@ -41,6 +41,7 @@ add_executable(lsgrain_tests
   test_triaxial_study.cpp
   test_input_checks.cpp
   test_clumps.cpp
+  test_clump_coverage.cpp
   test_progress_printer.cpp
   dem_support.cpp
   test_write_failures.cpp

@@ -71,6 +71,7 @@ Clump sphereClump(const openvdb::FloatGrid& grid, const ClumpOptions& o)
     constexpr std::size_t kBatch = 8;  // fixed: the thread count does not change the choice
     const double reach = o.epsilonVoxels + 1.01;
     std::vector<SphereCandidate> placed;
+    std::vector<GainBox> boxes(cand.size());
     // A gain evaluated at step t is still exact when no sphere placed since came within both reaches.
     const auto unchanged = [&](const Entry& e) {
         if (e.stamp < 0) return false;
@@ -96,7 +97,7 @@ Clump sphereClump(const openvdb::FloatGrid& grid, const ClumpOptions& o)
                 }
                 batch.push_back(e);
             }
-            tbb::parallel_for(std::size_t(0), batch.size(), [&](std::size_t b) { batch[b].gain = cover.gain(cand[std::size_t(batch[b].index)]); });
+            tbb::parallel_for(std::size_t(0), batch.size(), [&](std::size_t b) { batch[b].gain = cover.gain(cand[std::size_t(batch[b].index)], &boxes[std::size_t(batch[b].index)]); });
             for (Entry& e : batch) {
                 e.stamp = step;
                 if (e.gain > 1e-9) heap.push(e);
