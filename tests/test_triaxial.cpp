@@ -92,6 +92,17 @@ TEST_CASE("the example configs parse with the values they state", "[triaxial]")
     const TriaxialConfig small = readTriaxialConfig(ex + "triaxial_small.toml");
     CHECK(small.files.size() == 12);
     for (const auto& f : small.files) CHECK(fs::exists(f));  // the bundled assets
+    // every triaxial example is a valid config (the shape files of some are made by the commands
+    // in their header, so only the keys and values are checked here)
+    int n = 0;
+    for (const auto& e : fs::directory_iterator(ex)) {
+        const std::string name = e.path().filename().string();
+        if (e.path().extension() != ".toml" || name.rfind("study_", 0) == 0) continue;
+        INFO(name);
+        CHECK_NOTHROW(readTriaxialConfig(e.path().string()));
+        ++n;
+    }
+    CHECK(n >= 6);
 }
 
 TEST_CASE("triaxial on level-set spheres: Love-Weber agrees with the walls at the end of compression", "[triaxial]")
