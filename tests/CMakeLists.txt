@@ -42,6 +42,7 @@ add_executable(lsgrain_tests
   test_input_checks.cpp
   test_clumps.cpp
   test_clump_coverage.cpp
+  test_breakage_split.cpp
   test_progress_printer.cpp
   dem_support.cpp
   test_write_failures.cpp

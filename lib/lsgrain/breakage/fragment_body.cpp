@@ -1,0 +1,18 @@
+#include "lsgrain/breakage/fragment_body.h"
+
+namespace lsgrain {
+
+Body fragmentBody(const Body& parent, const Shape& parentShape, const Shape& piece, int pieceShape)
+{
+    const Eigen::Matrix3d Q = parent.q.toRotationMatrix();
+    const Eigen::Matrix3d toWorld = Q * parentShape.rotation().transpose();  // grid world -> world, about c_p
+    Body b;
+    b.shape = pieceShape;
+    b.x = parent.x + toWorld * (piece.centre() - parentShape.centre());
+    b.q = Eigen::Quaterniond(toWorld * piece.rotation()).normalized();
+    b.v = parent.v + parent.w.cross(b.x - parent.x);
+    b.w = parent.w;
+    return b;
+}
+
+}  // namespace lsgrain

@@ -1,0 +1,15 @@
+// fragmentBody: the body of a piece split off a parent body (splitLevelSet on the parent shape's
+// grid), moving with the parent's rigid motion. With the shapes' maps grid world g = c + R y:
+//   x_f = x + Q R_p^T (c_f - c_p),  Q_f = Q R_p^T R_f,  v_f = v + w x (x_f - x),  w_f = w.
+// Linear momentum is kept to the pieces' mass accuracy (sum m_f = m_p, sum m_f c_f = m_p c_p to the
+// grid's accuracy); the angular momentum of the pieces is that of the parent's rigid motion with
+// the pieces' inertia. Units: m, s, rad.
+#pragma once
+#include "lsgrain/dem/rigid_body.h"
+#include "lsgrain/dem/shape.h"
+
+namespace lsgrain {
+
+Body fragmentBody(const Body& parent, const Shape& parentShape, const Shape& piece, int pieceShape);
+
+}  // namespace lsgrain
