@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <openvdb/tools/Prune.h>
 
 namespace lsgrain {
@@ -38,10 +37,9 @@ int label(const Dense& d, const std::vector<float>& phi, float w, std::vector<in
 {
     lab.assign(phi.size(), 0);
     const int step[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-    const auto visit = [&](std::deque<std::size_t>& q, bool inside) {
-        while (!q.empty()) {
-            const std::size_t n = q.front();
-            q.pop_front();
+    const auto visit = [&](std::vector<std::size_t>& q, bool inside) {  // breadth-first: q is the queue
+        for (std::size_t head = 0; head < q.size(); ++head) {
+            const std::size_t n = q[head];
             const int i = int(n % std::size_t(d.nx)), j = int(n / std::size_t(d.nx) % std::size_t(d.ny)), k = int(n / (std::size_t(d.nx) * d.ny));
             for (const auto& s : step) {
                 const int a = i + s[0], b = j + s[1], c = k + s[2];
@@ -53,14 +51,17 @@ int label(const Dense& d, const std::vector<float>& phi, float w, std::vector<in
             }
         }
     };
+    std::vector<std::size_t> queue;
     int parts = 0;
     for (std::size_t n = 0; n < phi.size(); ++n) {
         if (lab[n] != 0 || !(phi[n] < 0)) continue;
         lab[n] = ++parts;
-        std::deque<std::size_t> q{n};
+        std::vector<std::size_t>& q = queue;
+        q.assign(1, n);
         visit(q, true);
     }
-    std::deque<std::size_t> band;  // all labelled voxels at once: each band voxel to its nearest part
+    std::vector<std::size_t>& band = queue;  // all labelled voxels at once: each band voxel to its nearest part
+    band.clear();
     for (std::size_t n = 0; n < phi.size(); ++n)
         if (lab[n] != 0) band.push_back(n);
     visit(band, false);
@@ -96,6 +97,7 @@ SplitResult splitLevelSet(const openvdb::FloatGrid& grid, const Eigen::Vector3d&
     if (grid.getGridClass() != openvdb::GRID_LEVEL_SET) throw Error("grid '" + grid.getName() + "': not a level set");
     if (!(normal.norm() > 0) || !normal.allFinite() || !point.allFinite()) throw Error("split plane: the normal must be a non-zero, finite vector");
     if (!(density > 0)) throw Error("split: density " + num(density) + " kg/m^3 must be positive");
+    if (!grid.transform().isLinear() || !grid.hasUniformVoxels()) throw Error("grid '" + grid.getName() + "': needs a linear map with cubic voxels");
     if (grid.activeVoxelCount() == 0) throw Error("grid '" + grid.getName() + "' has no active voxels");
     const Eigen::Vector3d n = normal.normalized();
     const double h = grid.voxelSize()[0], voxelVolume = h * h * h;
@@ -105,15 +107,21 @@ SplitResult splitLevelSet(const openvdb::FloatGrid& grid, const Eigen::Vector3d&
     std::vector<float> phi(d.v.size());
     std::vector<int> lab;
     for (const int side : {-1, 1}) {
-        // side -1 keeps s = n . (x - p) <= 0: max(phi, s); side +1: max(phi, -s)
+        // side -1 keeps s = n . (x - p) <= 0: max(phi, s); side +1: max(phi, -s). The map is
+        // linear: s grows by a fixed step per index.
+        const auto plane = [&](const openvdb::Coord& ijk) {
+            const openvdb::Vec3d x = grid.indexToWorld(ijk);
+            return -side * (n.x() * (x[0] - point.x()) + n.y() * (x[1] - point.y()) + n.z() * (x[2] - point.z()));
+        };
+        const double s0 = plane(d.o), si = plane(d.o.offsetBy(1, 0, 0)) - s0, sj = plane(d.o.offsetBy(0, 1, 0)) - s0,
+                     sk = plane(d.o.offsetBy(0, 0, 1)) - s0;
         for (int k = 0; k < d.nz; ++k)
-            for (int j = 0; j < d.ny; ++j)
-                for (int i = 0; i < d.nx; ++i) {
-                    const openvdb::Vec3d x = grid.indexToWorld(d.o + openvdb::Coord(i, j, k));
-                    const double s = -side * (n.x() * (x[0] - point.x()) + n.y() * (x[1] - point.y()) + n.z() * (x[2] - point.z()));
-                    const std::size_t m = d.at(i, j, k);
-                    phi[m] = float(std::min(std::max(double(d.v[m]), s), double(w)));
-                }
+            for (int j = 0; j < d.ny; ++j) {
+                const double sjk = s0 + j * sj + k * sk;
+                const std::size_t row = d.at(0, j, k);
+                for (int i = 0; i < d.nx; ++i)
+                    phi[row + std::size_t(i)] = float(std::min(std::max(double(d.v[row + std::size_t(i)]), sjk + i * si), double(w)));
+            }
         const int parts = label(d, phi, w, lab);
         std::vector<SplitPiece> kept;
         for (int p = 1; p <= parts; ++p) {
