@@ -14,8 +14,12 @@ fi
 [ -n "$py" ] || { echo "skip: no ParaView Python (python3-paraview or pvpython)"; exit 77; }
 # a virtual display where xvfb-run is there (a DISPLAY may be set without a server behind it)
 run_pv() { if command -v xvfb-run >/dev/null; then xvfb-run -a "$py" "$@"; else "$py" "$@"; fi; }
-command -v xvfb-run >/dev/null || [ -n "${DISPLAY:-}" ] || { echo "skip: no display and no xvfb-run"; exit 77; }
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+# can this ParaView render here at all (a display, or xvfb-run)?
+run_pv - > probe.log 2>&1 <<'PY' || { echo "skip: ParaView cannot render here (no display or xvfb-run): $(grep -m1 -i 'error\|display' probe.log)"; exit 77; }
+from paraview.simple import Sphere, Show, Render, GetActiveViewOrCreate, SaveScreenshot
+Show(Sphere()); Render(); SaveScreenshot("probe.png", GetActiveViewOrCreate("RenderView"), ImageResolution=[64, 64])
+PY
 "$bin" generate --out shapes --count 1 --seed 3 > /dev/null 2>&1 || { echo "FAIL: lsgrain generate"; exit 1; }
 printf '[shapes]\nfiles = ["shapes/ballast_000.stl"]\ncopies = 8\nnodes = 200\nresolution = 20\n' > run.toml
 printf '[shear]\nstrain_rate = 0.0015\naxial_strain = 0.02\n[specimen]\nsolid_fraction = 0.04\n[contact]\nmode = "deepest"\nrestitution = 0.5\n' >> run.toml
