@@ -12,14 +12,35 @@ if /usr/bin/python3 -c "import paraview.simple" 2>/dev/null; then py=/usr/bin/py
 elif command -v pvpython >/dev/null; then py=pvpython
 fi
 [ -n "$py" ] || { echo "skip: no ParaView Python (python3-paraview or pvpython)"; exit 77; }
-# a virtual display where xvfb-run is there (a DISPLAY may be set without a server behind it)
-run_pv() { if command -v xvfb-run >/dev/null; then xvfb-run -a "$py" "$@"; else "$py" "$@"; fi; }
+# The whole test on one virtual display where xvfb-run is there (a DISPLAY may be set without a
+# server behind it; one server for all the ParaView calls). Two `xvfb-run -a` started at once can
+# pick the same display, and the first to end takes the server from the other: this test takes a
+# number of its own (from its PID, away from -a's 99, 100, ...) and starts again on another when
+# the server does not start or its first render fails, up to four times.
+if [ -z "${LSGRAIN_IN_XVFB:-}" ] && command -v xvfb-run >/dev/null; then
+  mark=$(mktemp)
+  for try in 1 2 3 4; do
+    : > "$mark"
+    LSGRAIN_IN_XVFB=$mark xvfb-run -n $((200 + ($$ + try * 997) % 5000)) -s "-screen 0 1920x1200x24" bash "$0" "$@"; rc=$?
+    if [ "$(cat "$mark")" = rendered ]; then rm -f "$mark"; exit $rc; fi
+    sleep $((try + RANDOM % 3))
+  done
+  rm -f "$mark"; echo "skip: ParaView could not render on a virtual display (xvfb-run, 4 tries)"; exit 77
+fi
+run_pv() { "$py" "$@"; }
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
-# can this ParaView render here at all (a display, or xvfb-run)?
-run_pv - > probe.log 2>&1 <<'PY' || { echo "skip: ParaView cannot render here (no display or xvfb-run): $(grep -m1 -i 'error\|display' probe.log)"; exit 77; }
+# can this ParaView render here at all? (twice: a display server may still be starting)
+probe() {
+  run_pv - > probe.log 2>&1 <<'PY'
 from paraview.simple import Sphere, Show, Render, GetActiveViewOrCreate, SaveScreenshot
 Show(Sphere()); Render(); SaveScreenshot("probe.png", GetActiveViewOrCreate("RenderView"), ImageResolution=[64, 64])
 PY
+}
+if ! probe; then
+  [ -n "${LSGRAIN_IN_XVFB:-}" ] && { echo "this virtual display does not render: $(grep -m1 -i 'error' probe.log | cut -c1-160)"; exit 1; }
+  echo "skip: ParaView cannot render here (no display and no xvfb-run): $(grep -m1 -i 'error' probe.log | cut -c1-160)"; exit 77
+fi
+[ -n "${LSGRAIN_IN_XVFB:-}" ] && echo rendered > "$LSGRAIN_IN_XVFB"
 "$bin" generate --out shapes --count 1 --seed 3 > /dev/null 2>&1 || { echo "FAIL: lsgrain generate"; exit 1; }
 printf '[shapes]\nfiles = ["shapes/ballast_000.stl"]\ncopies = 8\nnodes = 200\nresolution = 20\n' > run.toml
 printf '[shear]\nstrain_rate = 0.0015\naxial_strain = 0.02\n[specimen]\nsolid_fraction = 0.04\n[contact]\nmode = "deepest"\nrestitution = 0.5\n' >> run.toml
