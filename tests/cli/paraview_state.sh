@@ -21,13 +21,25 @@ if [ -z "${LSGRAIN_IN_XVFB:-}" ] && command -v xvfb-run >/dev/null; then
   mark=$(mktemp)
   for try in 1 2 3 4; do
     : > "$mark"
-    LSGRAIN_IN_XVFB=$mark xvfb-run -n $((200 + ($$ + try * 997) % 5000)) -s "-screen 0 1920x1200x24" bash "$0" "$@"; rc=$?
+    LSGRAIN_IN_XVFB=$mark xvfb-run -n $((200 + ($$ + try * 997) % 5000)) -s "-screen 0 1920x1200x24 -noreset" bash "$0" "$@"; rc=$?
     if [ "$(cat "$mark")" = rendered ]; then rm -f "$mark"; exit $rc; fi
     sleep $((try + RANDOM % 3))
   done
   rm -f "$mark"; echo "skip: ParaView could not render on a virtual display (xvfb-run, 4 tries)"; exit 77
 fi
-run_pv() { "$py" "$@"; }
+# ParaView's Python; a run that lost its display ("bad X server connection": the environment, not
+# the script) is run again, twice at most, then the test skips.
+run_pv() {
+  local out err in rc t
+  out=$(mktemp); err=$(mktemp); in=$(mktemp)
+  if [ "${1:-}" = - ]; then cat > "$in"; fi
+  for t in 1 2 3; do
+    "$py" "$@" < "$in" > "$out" 2> "$err"; rc=$?
+    if [ $rc -eq 0 ] || ! grep -q "bad X server connection" "$err"; then cat "$out"; cat "$err" >&2; rm -f "$out" "$err" "$in"; return $rc; fi
+    sleep 2
+  done
+  rm -f "$out" "$err" "$in"; echo "skip: ParaView lost its display three times (bad X server connection)" >&2; exit 77
+}
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 # can this ParaView render here at all? (twice: a display server may still be starting)
 probe() {
