@@ -107,23 +107,18 @@ def build(files, at_time):
         d.ColorArrayName = ["CELLS", ""]
         return d
 
-    d = pv.Show(speed, left)
-    pv.ColorBy(d, ("POINTS", "speed_m_per_s"))
-    lut = pv.GetColorTransferFunction("speed_m_per_s")
-    lut.ApplyPreset("Viridis (matplotlib)", True)
-    d.RescaleTransferFunctionToDataRange(True, False)
-    d.SetScalarBarVisibility(left, True)
-    pv.GetScalarBar(lut, left).Title = "speed (m/s)"
-    box(left)
+    def coloured(src, view, assoc, array, preset, title):
+        r = pv.Show(src, view)
+        pv.ColorBy(r, (assoc, array))
+        lut = pv.GetColorTransferFunction(array)
+        lut.ApplyPreset(preset, True)
+        r.RescaleTransferFunctionToDataRange(True, False)
+        r.SetScalarBarVisibility(view, True)
+        pv.GetScalarBar(lut, view).Title = title
+        box(view)
 
-    c = pv.Show(chains, right)
-    pv.ColorBy(c, ("POINTS", "normal_force_N"))
-    flut = pv.GetColorTransferFunction("normal_force_N")
-    flut.ApplyPreset("Inferno (matplotlib)", True)
-    c.RescaleTransferFunctionToDataRange(True, False)
-    c.SetScalarBarVisibility(right, True)
-    pv.GetScalarBar(flut, right).Title = "normal force (N)"
-    box(right)
+    coloured(speed, left, "POINTS", "speed_m_per_s", "Viridis (matplotlib)", "speed (m/s)")
+    coloured(chains, right, "POINTS", "normal_force_N", "Inferno (matplotlib)", "normal force (N)")
 
     s = pv.Show(series, chart, "XYChartRepresentation")
     s.UseIndexForXAxis = 0
