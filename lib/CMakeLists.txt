@@ -180,9 +180,11 @@ if(LSGRAIN_WITH_LIGGGHTS AND LSGRAIN_LIGGGHTS_INCLUDE AND LSGRAIN_LIGGGHTS_LIBRA
     lsgrain/liggghts/pair_settings.cpp
     lsgrain/liggghts/fix_lsgrain_nve.cpp
     lsgrain/liggghts/fix_lsgrain_walls.cpp
+    lsgrain/liggghts/fix_lsgrain_cell.cpp
     lsgrain/liggghts/styles.cpp
     lsgrain/liggghts/liggghts_engine.cpp
-    lsgrain/liggghts/liggghts_engine_options.cpp)
+    lsgrain/liggghts/liggghts_engine_options.cpp
+    lsgrain/liggghts/liggghts_engine_state.cpp)
   add_library(lsgrain::liggghts ALIAS lsgrain_liggghts)
   target_link_libraries(lsgrain_liggghts PUBLIC lsgrain MPI::MPI_CXX ${LSGRAIN_LIGGGHTS_LIBRARY})
   target_compile_options(lsgrain_liggghts PRIVATE -Wall -Wextra -Wno-unused-parameter -iquote ${LSGRAIN_LIGGGHTS_INCLUDE})

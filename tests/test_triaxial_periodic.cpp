@@ -185,9 +185,16 @@ TEST_CASE("periodic triaxial configs: what a cell cannot run is refused before a
                                                             Catch::Contains("the largest body needs not to reach its own image"));
     CHECK_FALSE(fs::exists(folder));
 
-    // Another engine (LIGGGHTS) is refused in one line, before the run folder exists.
-    struct NoEngine : TriaxialEngine {
-        void start(const Simulation&, const std::string&) override {}
+    // Another engine (LIGGGHTS) is handed the periodic Simulation with its cell and image counts
+    // (liggghts/liggghts_engine.h runs it; tests/cli/triaxial_periodic.sh compares its bytes).
+    struct CellEngine : TriaxialEngine {
+        bool periodic = false;
+        Eigen::Vector3d size = Eigen::Vector3d::Zero();
+        std::size_t images = 0;
+        void start(const Simulation& sim, const std::string&) override
+        {
+            periodic = sim.periodic(), size = sim.cell().H.diagonal(), images = sim.images().size();
+        }
         void resume(const Simulation&, const std::string&) override {}
         void control(const TriaxialWallControl&) override {}
         void run(long) override {}
@@ -195,8 +202,14 @@ TEST_CASE("periodic triaxial configs: what a cell cannot run is refused before a
         void save(const std::string&) override {}
     };
     TriaxialSetup setup;
-    setup.engine = std::make_shared<NoEngine>();
+    auto engine = std::make_shared<CellEngine>();
+    setup.engine = engine;
     const std::string other = (d / "engine").string();
-    CHECK_THROWS_WITH(TriaxialRun(periodicSpheres(d), other, false, {}, setup), Catch::Contains("runs on lsgrain's own engine only"));
-    CHECK_FALSE(fs::exists(other));
+    const TriaxialConfig pc = periodicSpheres(d);
+    {
+        TriaxialRun run(pc, other, false, {}, setup);
+    }
+    CHECK(engine->periodic);
+    CHECK(engine->images == std::size_t(pc.copies));
+    CHECK(engine->size.minCoeff() > 0);
 }

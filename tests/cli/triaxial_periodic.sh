@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # lsgrain triaxial with [boundary] kind = "periodic": -j 1 and -j 2 give the same bytes, a run
 # killed (SIGKILL) mid-shear and resumed gives the bytes of the uninterrupted one; a cell too small
-# for its bodies, a wall-only key, and the LIGGGHTS route are refused in one line, exit 1, no run folder.
+# for its bodies and a wall-only key are refused in one line, exit 1, no run folder. With
+# LSGRAIN_LIGGGHTS: lsgrain-liggghts gives the same bytes on 1, 2 and 4 ranks and after kill -9 and
+# --resume; breakage is refused there.
 # usage: triaxial_periodic.sh LSGRAIN WORKDIR [LSGRAIN_LIGGGHTS]
 set -u
 bin=$1; work=$2; drv=${3:-}
@@ -109,10 +111,29 @@ sed -e 's/^kind = "periodic"/kind = "cylinder"/' cell.toml > kind.toml
 expect_error "an unknown boundary" "kind.toml: boundary.kind: unknown value 'cylinder'" kind "$bin" triaxial kind.toml --out kind
 if [ -n "$drv" ] && [ -x "$drv" ]; then
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 OMPI_MCA_mpi_yield_when_idle=1
-  mpirun -np 1 "$drv" triaxial cell.toml --out lig > lig.log 2>&1; rc=$?  # mpirun adds its own lines: count the errors
-  n=$(grep -c "error:" lig.log)
-  if [ $rc -ne 0 ] && [ "$n" -eq 1 ] && grep -q "runs on lsgrain's own engine only" lig.log && [ ! -e lig ]; then ok "lsgrain-liggghts: exit $rc, $(grep 'error:' lig.log)"
-  else bad "lsgrain-liggghts: rc $rc, $n error lines: $(head -5 lig.log | tr '\n' ' ')"; fi
+  # The LIGGGHTS route (fix lsgrain/cell): the same bytes as lsgrain triaxial on 1, 2 and 4 ranks.
+  for np in 1 2 4; do
+    mpirun -np $np "$drv" triaxial cell.toml --out lig$np > lig$np.log 2>&1 || bad "lsgrain-liggghts on $np ranks: $(grep -m1 'error\|ERROR' lig$np.log)"
+    if diff -rq -x checkpoint.bin -x liggghts j1 lig$np > diffl.txt; then ok "lsgrain-liggghts on $np ranks: the same bytes as lsgrain triaxial"
+    else bad "lsgrain-liggghts on $np ranks differs: $(head -3 diffl.txt | tr '\n' ' ')"; fi
+  done
+  # Killed (SIGKILL) after a checkpoint in shear on 2 ranks, resumed from its LIGGGHTS restart.
+  mpirun -np 2 "$drv" triaxial cell.toml --out ligk > ligk.log 2>&1 &
+  pid=$!
+  for _ in $(seq 1 600); do
+    awk -F, '$3 == 1 && $2 % 1000 == 400' ligk/timeseries.csv 2>/dev/null | grep -q . && break
+    kill -0 $pid 2>/dev/null || break
+    sleep 0.1
+  done
+  kill -9 $pid 2>/dev/null; pkill -9 -f "$drv triaxial cell.toml --out ligk"; wait $pid 2>/dev/null
+  if grep -q ',1,' ligk/timeseries.csv 2>/dev/null && ! grep -q '"stage": "done"' ligk/summary.json; then
+    step=$(tail -1 ligk/timeseries.csv | cut -d, -f2)
+    mpirun -np 2 "$drv" triaxial cell.toml --out ligk --resume > ligk2.log 2>&1 || bad "lsgrain-liggghts resume: $(grep -m1 'error\|ERROR' ligk2.log)"
+    if diff -rq -x checkpoint.bin -x liggghts -x '*.log' j1 ligk > diffk2.txt; then ok "lsgrain-liggghts killed in shear at step $step and resumed: the same bytes"
+    else bad "lsgrain-liggghts killed and resumed differs: $(head -3 diffk2.txt | tr '\n' ' ')"; fi
+  else
+    bad "lsgrain-liggghts: the run was not killed in shear (it ended or never sheared)"
+  fi
   # Breakage (walls): refused on the LIGGGHTS route too, one line, no run folder.
   sed -e 's/^kind = "periodic"/kind = "walls"/' cell.toml > brk.toml
   printf '[breakage]\nenabled = true\n' >> brk.toml

@@ -15,4 +15,13 @@ double CellServo::strainRate(double sigma, double modulus, double length, double
     return std::clamp(rate, -cap, cap);
 }
 
+Eigen::Matrix3d triaxialCellGradient(const CellServo& servo, bool shear, double axialSpeed, const Eigen::Matrix3d& stress,
+                                     const Eigen::Vector3d& modulus, const Eigen::Vector3d& size, double dt)
+{
+    Eigen::Matrix3d G = Eigen::Matrix3d::Zero();
+    for (int a = 0; a < 3; ++a) G(a, a) = servo.strainRate(stress(a, a), modulus[a], size[a], dt);
+    if (shear) G(2, 2) = -axialSpeed / size.z();
+    return G;
+}
+
 }  // namespace lsgrain

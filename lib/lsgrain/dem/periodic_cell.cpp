@@ -62,4 +62,19 @@ void PeriodicCell::wrap(const Eigen::Matrix3d& Hinv, Eigen::Vector3d& x, Eigen::
     k += f;
 }
 
+CellStep::CellStep(PeriodicCell& cell, double dt)
+    : cell_(cell), flow_(!cell.velocityGradient.isZero()), M_(cell.stepMap(dt)), c_(cell.centre())
+{
+    // About the centre: the mean flow moves bodies least there, and the node lists' motion check
+    // (dem/pair_contact.h) sees absolute motion.
+    if (flow_) cell.deform(M_);
+    Hinv_ = cell.H.inverse();
+}
+
+void CellStep::move(Eigen::Vector3d& x, Eigen::Vector3i& k) const
+{
+    if (flow_) x = c_ + M_ * (x - c_);
+    cell_.wrap(Hinv_, x, k);
+}
+
 }  // namespace lsgrain

@@ -35,4 +35,19 @@ struct PeriodicCell {
     void validate() const;
 };
 
+/// One step dt of the cell's flow (Simulation::step, fix lsgrain/cell): the constructor deforms
+/// `cell` by exp(L dt) about its centre; move() then maps a point the same way and wraps it into
+/// the new cell, counting whole cells in k. One copy of the arithmetic for both engines.
+class CellStep {
+public:
+    CellStep(PeriodicCell& cell, double dt);
+    void move(Eigen::Vector3d& x, Eigen::Vector3i& k) const;
+
+private:
+    const PeriodicCell& cell_;
+    bool flow_;
+    Eigen::Matrix3d M_, Hinv_;
+    Eigen::Vector3d c_;
+};
+
 }  // namespace lsgrain

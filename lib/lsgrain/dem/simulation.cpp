@@ -1,4 +1,5 @@
 #include "lsgrain/dem/simulation.h"
+#include "lsgrain/dem/cell_servo.h"
 #include "lsgrain/dem/contact_side.h"
 
 #include "lsgrain/error.h"
@@ -88,18 +89,8 @@ void Simulation::setVelocityGradient(const Eigen::Matrix3d& L)
 
 void Simulation::deformCell()
 {
-    // About the centre: the mean flow moves bodies least there, and the node lists' motion check
-    // (dem/pair_contact.h) sees absolute motion.
-    const bool flow = !cell_.velocityGradient.isZero();
-    const Eigen::Matrix3d M = cell_.stepMap(dt_);
-    const Eigen::Vector3d c = cell_.centre();
-    if (flow) cell_.deform(M);
-    const Eigen::Matrix3d Hinv = cell_.H.inverse();
-    for (std::size_t i = 0; i < bodies_.size(); ++i) {
-        Eigen::Vector3d& x = bodies_[i].x;
-        if (flow) x = c + M * (x - c);
-        cell_.wrap(Hinv, x, images_[i]);
-    }
+    const CellStep step(cell_, dt_);
+    for (std::size_t i = 0; i < bodies_.size(); ++i) step.move(bodies_[i].x, images_[i]);
 }
 
 void Simulation::validateStart()
@@ -261,8 +252,7 @@ void Simulation::forces(double dt)
         records_.push_back(contactRecord(c.a, c.b, c.eval, c.history.sliding));
         records_.back().shift = c.shift;
         if (periodic_) {
-            const Eigen::Vector3d n = records_.back().normal, ell = bodies_[std::size_t(c.a)].x - xb;
-            modulus_ += f.stiffness * n.cwiseProduct(n).cwiseProduct(ell).cwiseProduct(ell);
+            modulus_ += affineModulusTerm(f.stiffness, records_.back().normal, bodies_[std::size_t(c.a)].x - xb);
         }
     }
     if (periodic_) modulus_ /= cell_.volume();
@@ -310,7 +300,6 @@ void Simulation::run(long n)
 void Simulation::adoptState(const std::vector<Body>& bodies, const std::vector<Wall>& walls, std::vector<ContactRecord> contacts, long steps,
                             double time, double elasticEnergy)
 {
-    if (periodic_) throw Error("simulation: a periodic cell runs on this engine only (no adopted state)");
     if (bodies.size() != bodies_.size() || walls.size() != walls_.size())
         throw Error("simulation: adopted state has " + std::to_string(bodies.size()) + " bodies and " + std::to_string(walls.size()) +
                     " walls, this simulation " + std::to_string(bodies_.size()) + " and " + std::to_string(walls_.size()));
@@ -327,6 +316,16 @@ void Simulation::adoptState(const std::vector<Body>& bodies, const std::vector<W
         if (!r.withWall()) F_[std::size_t(r.b)] -= f;
     }
     forcesValid_ = false;
+}
+
+void Simulation::adoptCell(const PeriodicCell& cell, const std::vector<Eigen::Vector3i>& images, const Eigen::Vector3d& modulus)
+{
+    if (!periodic_) throw Error("simulation: an adopted cell needs a periodic simulation");
+    if (images.size() != bodies_.size())
+        throw Error("simulation: adopted image counts for " + std::to_string(images.size()) + " bodies, this simulation has " + std::to_string(bodies_.size()));
+    cell.validate();
+    cell_ = cell, images_ = images, modulus_ = modulus;
+    pbroad_.restore({}, cell_.H, {}, pbroad_.rebuilds());  // no pairs of its own: a checkpoint names the cell it was built in
 }
 
 double Simulation::kineticEnergy() const

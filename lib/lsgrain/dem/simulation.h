@@ -128,6 +128,10 @@ public:
     /// shape or wall count that differs.
     void adoptState(const std::vector<Body>& bodies, const std::vector<Wall>& walls, std::vector<ContactRecord> contacts, long steps,
                     double time, double elasticEnergy);
+    /// In a periodic cell, before adoptState: the engine's cell, the bodies' image counts and the
+    /// cell's affine modulus (cellModulus). Throws lsgrain::Error when not periodic or for a count
+    /// or cell that does not fit.
+    void adoptCell(const PeriodicCell& cell, const std::vector<Eigen::Vector3i>& images, const Eigen::Vector3d& modulus);
 
     /// The whole dynamic state (bodies, walls, contact histories and node lists, forces, broad
     /// phase, clock): a Simulation built with the same shapes, law and options that load()s it

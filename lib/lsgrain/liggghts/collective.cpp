@@ -44,4 +44,18 @@ void broadcastStrings(MPI_Comm comm, std::vector<std::string>& strings)
     for (auto& s : strings) broadcastString(comm, s, 0);
 }
 
+std::vector<double> allGather(MPI_Comm comm, const std::vector<double>& local)
+{
+    int size = 1;
+    MPI_Comm_size(comm, &size);
+    const int n = int(local.size());
+    std::vector<int> counts(static_cast<std::size_t>(size)), offsets(static_cast<std::size_t>(size));
+    MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
+    int total = 0;
+    for (int r = 0; r < size; ++r) offsets[std::size_t(r)] = total, total += counts[std::size_t(r)];
+    std::vector<double> all(static_cast<std::size_t>(total));
+    MPI_Allgatherv(local.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, comm);
+    return all;
+}
+
 }  // namespace lsgrain

@@ -14,6 +14,9 @@ namespace lsgrain {
 /// the lowest rank where it threw (std::exception::what()), on every rank.
 std::string firstFailure(MPI_Comm comm, const std::function<void()>& check);
 
+/// Every rank's `local` values, concatenated in rank order, on every rank of `comm`.
+std::vector<double> allGather(MPI_Comm comm, const std::vector<double>& local);
+
 /// Rank 0's strings on every rank of `comm`.
 void broadcastStrings(MPI_Comm comm, std::vector<std::string>& strings);
 

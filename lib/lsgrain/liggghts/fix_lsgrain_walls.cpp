@@ -1,5 +1,6 @@
 #include "lsgrain/liggghts/fix_lsgrain_walls.h"
 #include "lsgrain/dem/box_walls.h"
+#include "lsgrain/liggghts/collective.h"
 #include "lsgrain/liggghts/pair_lsgrain.h"
 
 #include "lsgrain/error.h"
@@ -181,7 +182,7 @@ void FixLsgrainWalls::contacts(bool setup)
     }
     // Every rank gets every wall contact and sums them in tag order, as Simulation::forces does in
     // its sorted contact list: the same wall forces, bit for bit, whatever the ranks.
-    std::vector<double> all = allGather(local);
+    std::vector<double> all = allGather(world, local);
     const std::size_t count = all.size() / kEntry;
     std::vector<std::size_t> order(count);
     for (std::size_t k = 0; k < count; ++k) order[k] = k;
@@ -194,20 +195,6 @@ void FixLsgrainWalls::contacts(bool setup)
         ++w.contacts;
         w.stiffness += e[5];
     }
-}
-
-std::vector<double> FixLsgrainWalls::allGather(const std::vector<double>& local) const
-{
-    int size = 1;
-    MPI_Comm_size(world, &size);
-    const int n = int(local.size());
-    std::vector<int> counts(static_cast<std::size_t>(size)), offsets(static_cast<std::size_t>(size));
-    MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
-    int total = 0;
-    for (int r = 0; r < size; ++r) offsets[std::size_t(r)] = total, total += counts[std::size_t(r)];
-    std::vector<double> all(static_cast<std::size_t>(total));
-    MPI_Allgatherv(local.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, world);
-    return all;
 }
 
 void FixLsgrainWalls::setServo(int w, const ServoWall& servo)

@@ -75,7 +75,6 @@ protected:
 
 private:
     void contacts(bool setup);
-    std::vector<double> allGather(const std::vector<double>& local) const;
     PairLsgrain* pair_ = nullptr;
     double** history_ = nullptr;  // per atom: 4 doubles per wall
     int width_ = 0;

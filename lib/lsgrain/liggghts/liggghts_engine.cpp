@@ -1,6 +1,7 @@
 #include "lsgrain/liggghts/liggghts_engine.h"
 #include "lsgrain/dem/box_walls.h"
 #include "lsgrain/liggghts/collective.h"
+#include "lsgrain/liggghts/fix_lsgrain_cell.h"
 #include "lsgrain/liggghts/fix_lsgrain_nve.h"
 #include "lsgrain/liggghts/fix_lsgrain_walls.h"
 #include "lsgrain/liggghts/pair_lsgrain.h"
@@ -27,8 +28,26 @@
 namespace lsgrain {
 namespace {
 
-constexpr int kBodyWidth = 14;  // shape, x3, q (w x y z), v3, w3
 constexpr int kWallWidth = 6;   // point3, normal3
+constexpr int kCellWidth = 21;  // H (9), origin (3), velocity gradient (9), then 3 image counts per body
+
+void appendCell(std::vector<double>& d, const Simulation& sim)
+{
+    const PeriodicCell& c = sim.cell();
+    d.insert(d.end(), c.H.data(), c.H.data() + 9);
+    d.insert(d.end(), c.origin.data(), c.origin.data() + 3);
+    d.insert(d.end(), c.velocityGradient.data(), c.velocityGradient.data() + 9);
+    for (const Eigen::Vector3i& k : sim.images()) d.insert(d.end(), {double(k[0]), double(k[1]), double(k[2])});
+}
+
+PeriodicCell cellOf(const double* d)
+{
+    PeriodicCell c;
+    std::copy(d, d + 9, c.H.data());
+    std::copy(d + 9, d + 12, c.origin.data());
+    std::copy(d + 12, d + 21, c.velocityGradient.data());
+    return c;
+}
 
 std::string vec(const Eigen::Vector3d& v)
 {
@@ -46,9 +65,9 @@ std::string wallsCommand(const double* walls)
     return c;
 }
 
-std::string restartPath(const std::string& dir, long step) { return dir + "/liggghts/restart_" + std::to_string(step) + ".bin"; }
-
 }  // namespace
+
+std::string LiggghtsEngine::restartPath(const std::string& dir, long step) { return dir + "/liggghts/restart_" + std::to_string(step) + ".bin"; }
 
 LiggghtsEngine::LiggghtsEngine(MPI_Comm comm, const LiggghtsEngineOptions& o) : comm_(comm), o_(o)
 {
@@ -108,7 +127,9 @@ void LiggghtsEngine::execute(const Message& m)
 
 void LiggghtsEngine::keepForces(bool on)
 {
-    pair_->skipSetup = on, walls_->skipSetup = on;
+    pair_->skipSetup = on;
+    if (walls_) walls_->skipSetup = on;
+    if (cell_) cell_->skipSetup = on;
     dynamic_cast<FixLsgrainNve*>(lmp_->modify->fix[lmp_->modify->find_fix("lsgrain_nve")])->keepForces = on;
 }
 
@@ -144,6 +165,12 @@ void LiggghtsEngine::defineIntegrator(const Damping& damping)
     dynamic_cast<FixLsgrainNve*>(lmp_->modify->fix[lmp_->modify->find_fix("lsgrain_nve")])->damping = damping;
 }
 
+void LiggghtsEngine::defineCell()
+{
+    command("fix lsgrain_cell all lsgrain/cell");  // after read_restart: the fix takes its cell back
+    cell_ = dynamic_cast<FixLsgrainCell*>(lmp_->modify->fix[lmp_->modify->find_fix("lsgrain_cell")]);
+}
+
 void LiggghtsEngine::defineStyles(const std::string& pairStyle, double dt)
 {
     command(pairStyle);
@@ -168,7 +195,7 @@ void LiggghtsEngine::start(const Simulation& sim, const std::string& dir)
     Message m;
     m.op = kStart;
     m.numbers = {sim.dt(), sim.nodeMargin(), double(sim.bodies().size()), double(sim.shapes().size()), double(sim.steps()), sim.time(),
-                 o_.damping.local, o_.damping.global};
+                 o_.damping.local, o_.damping.global, sim.periodic() ? 1.0 : 0.0};
     time_ = sim.time(), dt_ = sim.dt();
     for (const Body& b : sim.bodies()) {
         m.numbers.push_back(b.shape);
@@ -177,6 +204,7 @@ void LiggghtsEngine::start(const Simulation& sim, const std::string& dir)
         for (int k = 0; k < 3; ++k) m.numbers.push_back(b.v[k]);
         for (int k = 0; k < 3; ++k) m.numbers.push_back(b.w[k]);
     }
+    if (sim.periodic()) appendCell(m.numbers, sim);
     for (const Wall& w : sim.walls())
         for (const Eigen::Vector3d* v : {&w.point, &w.normal})
             for (int k = 0; k < 3; ++k) m.numbers.push_back((*v)[k]);
@@ -192,13 +220,21 @@ void LiggghtsEngine::doStart(const Message& m)
     const int n = int(m.numbers[2]), types = int(m.numbers[3]);
     steps0_ = long(m.numbers[4]);
     const Damping damping{m.numbers[6], m.numbers[7]};
-    const double* bodies = &m.numbers[8];
-    const double* walls = bodies + kBodyWidth * n;
-    Eigen::Vector3d lo(walls[0], walls[2 * kWallWidth + 1], walls[4 * kWallWidth + 2]), hi(walls[kWallWidth], walls[3 * kWallWidth + 1], walls[5 * kWallWidth + 2]);
-    const Eigen::Vector3d pad = 0.05 * (hi - lo);
-    lo -= pad, hi += pad;
-    for (const char* c : {"units si", "atom_style hybrid granular ellipsoid", "atom_modify map array sort 0 0", "boundary m m m", "newton off",
-                          "communicate single vel yes"})
+    const bool periodic = m.numbers[8] != 0;
+    const double* bodies = &m.numbers[9];
+    const double* walls = bodies + kBodyWidth * n;  // or the cell
+    Eigen::Vector3d lo, hi;
+    if (periodic) {  // the cell is LIGGGHTS's box (fix lsgrain/cell pads it)
+        const PeriodicCell cell = cellOf(walls);
+        lo = cell.origin, hi = cell.origin + cell.H.diagonal();
+    } else {  // the walls' box, shrink-wrapped, with room to move
+        lo = Eigen::Vector3d(walls[0], walls[2 * kWallWidth + 1], walls[4 * kWallWidth + 2]);
+        hi = Eigen::Vector3d(walls[kWallWidth], walls[3 * kWallWidth + 1], walls[5 * kWallWidth + 2]);
+        const Eigen::Vector3d pad = 0.05 * (hi - lo);
+        lo -= pad, hi += pad;
+    }
+    for (const char* c : {"units si", "atom_style hybrid granular ellipsoid", "atom_modify map array sort 0 0", periodic ? "boundary p p p" : "boundary m m m",
+                          "newton off", "communicate single vel yes"})
         command(c);
     command("region lsgrain_box block " + exactNumber(lo.x()) + " " + exactNumber(hi.x()) + " " + exactNumber(lo.y()) + " " +
             exactNumber(hi.y()) + " " + exactNumber(lo.z()) + " " + exactNumber(hi.z()) + " units box");
@@ -235,9 +271,19 @@ void LiggghtsEngine::doStart(const Message& m)
     command("neighbor " + exactNumber(0.1 * rmin) + " bin");  // Simulation's broad-phase skin
     command("neigh_modify delay 0 every 1 check yes");
     defineIntegrator(damping);
-    command(wallsCommand(walls));
-    walls_ = dynamic_cast<FixLsgrainWalls*>(lmp_->modify->fix[lmp_->modify->find_fix("lsgrain_walls")]);
-    walls_->setBoxAreas(true);
+    if (periodic) {
+        defineCell();
+        cell_->setCell(cellOf(walls));
+        const double* k = walls + kCellWidth;
+        for (int i = 0; i < atom->nlocal; ++i) {
+            const double* ki = k + 3 * (atom->tag[i] - 1);
+            atom->image[i] = FixLsgrainCell::packImage({int(ki[0]), int(ki[1]), int(ki[2])});
+        }
+    } else {
+        command(wallsCommand(walls));
+        walls_ = dynamic_cast<FixLsgrainWalls*>(lmp_->modify->fix[lmp_->modify->find_fix("lsgrain_walls")]);
+        walls_->setBoxAreas(true);
+    }
     command("thermo_modify lost error");
 }
 
@@ -248,7 +294,7 @@ void LiggghtsEngine::resume(const Simulation& sim, const std::string& dir)
     if (!std::filesystem::is_regular_file(path)) throw Error(path + ": no LIGGGHTS restart file for the checkpoint's step " + std::to_string(sim.steps()));
     Message m;
     m.op = kResume;
-    m.numbers = {sim.dt(), sim.nodeMargin(), double(sim.steps()), sim.time(), o_.damping.local, o_.damping.global};
+    m.numbers = {sim.dt(), sim.nodeMargin(), double(sim.steps()), sim.time(), o_.damping.local, o_.damping.global, sim.periodic() ? 1.0 : 0.0};
     time_ = sim.time(), dt_ = sim.dt();
     for (const Wall& w : sim.walls())
         for (const Eigen::Vector3d* v : {&w.point, &w.normal})
@@ -271,10 +317,13 @@ void LiggghtsEngine::doResume(const Message& m)
     command("neighbor " + exactNumber(0.1 * rmin) + " bin");
     command("neigh_modify delay 0 every 1 check yes");
     defineIntegrator({m.numbers[4], m.numbers[5]});
-    // The same walls: read_restart gives their positions, velocities and per-atom histories back.
-    command(wallsCommand(&m.numbers[6]));
-    walls_ = dynamic_cast<FixLsgrainWalls*>(lmp_->modify->fix[lmp_->modify->find_fix("lsgrain_walls")]);
-    walls_->setBoxAreas(true);
+    if (m.numbers[6] != 0) {
+        defineCell();  // read_restart gives the cell, its gradient, stress and modulus and the image flags back
+    } else {  // the same walls: read_restart gives their positions, velocities and per-atom histories back
+        command(wallsCommand(&m.numbers[7]));
+        walls_ = dynamic_cast<FixLsgrainWalls*>(lmp_->modify->fix[lmp_->modify->find_fix("lsgrain_walls")]);
+        walls_->setBoxAreas(true);
+    }
     command("thermo_modify lost error");
     keepForces(true);  // the restart file holds the last step's forces
     if (lmp_->update->ntimestep != steps0_)
@@ -297,6 +346,10 @@ void LiggghtsEngine::doControl(const Message& m)
     ServoWall servo;
     servo.target = d[1], servo.alpha = d[2], servo.maxSpeed = d[3], servo.minStiffness = d[4];
     pair_->setFriction(d[6]);
+    if (cell_) {  // TriaxialRun::controlBoundary's cell servo, on sigma_0 = the walls' target
+        cell_->setControl(CellServo{servo.target, servo.alpha, servo.maxSpeed}, shear, d[5]);
+        return;
+    }
     for (int w = kWallMinusX; w <= kWallTop; ++w) {
         walls_->setFriction(w, d[7]);
         if (!shear || w <= kWallPlusY) walls_->setServo(w, servo);  // in shear the lateral walls only
@@ -315,87 +368,6 @@ void LiggghtsEngine::run(long n)
     m.numbers = {double(n)};
     broadcast(m);
     execute(m);
-}
-
-void LiggghtsEngine::copyState(Simulation& sim, bool contacts)
-{
-    Message m;
-    m.op = kCopy;
-    m.numbers = {contacts ? 1.0 : 0.0};
-    broadcast(m);
-    execute(m);
-    sim.adoptState(bodies_, wallState_, records_, steps_, time_, elastic_);
-}
-
-void LiggghtsEngine::doCopy(bool contacts)
-{
-    auto* atom = lmp_->atom;
-    auto* av = static_cast<LAMMPS_NS::AtomVecEllipsoid*>(atom->style_match("ellipsoid"));
-    const int n = int(atom->natoms);
-    std::vector<double> mine(std::size_t(kBodyWidth * n), 0.0), all(rank_ == 0 ? mine.size() : 0);
-    for (int i = 0; i < atom->nlocal; ++i) {
-        double* d = &mine[std::size_t(kBodyWidth * (atom->tag[i] - 1))];
-        const double* q = av->bonus[atom->ellipsoid[i]].quat;
-        d[0] = atom->type[i] - 1;
-        for (int k = 0; k < 3; ++k) d[1 + k] = atom->x[i][k], d[8 + k] = atom->v[i][k], d[11 + k] = atom->omega[i][k];
-        for (int k = 0; k < 4; ++k) d[4 + k] = q[k];
-    }
-    MPI_Reduce(mine.data(), all.data(), int(mine.size()), MPI_DOUBLE, MPI_SUM, 0, comm_);
-    // Contact records: bytes (ContactRecord is plain data), gathered to the leader.
-    std::vector<ContactRecord> local;
-    if (contacts) {
-        local = pair_->records;
-        local.insert(local.end(), walls_->records.begin(), walls_->records.end());
-    }
-    const int bytes = int(local.size() * sizeof(ContactRecord));
-    std::vector<int> counts(static_cast<std::size_t>(size_)), offsets(static_cast<std::size_t>(size_));
-    MPI_Gather(&bytes, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_);
-    long total = 0;
-    for (int r = 0; r < size_; ++r) offsets[std::size_t(r)] = int(total), total += counts[std::size_t(r)];
-    std::vector<ContactRecord> gathered(rank_ == 0 ? std::size_t(total) / sizeof(ContactRecord) : 0);
-    MPI_Gatherv(local.data(), bytes, MPI_BYTE, gathered.data(), counts.data(), offsets.data(), MPI_BYTE, 0, comm_);
-    double e = pair_->elasticEnergy + walls_->elasticEnergy, eAll = 0;
-    MPI_Reduce(&e, &eAll, 1, MPI_DOUBLE, MPI_SUM, 0, comm_);
-    if (rank_ != 0) return;
-    bodies_.assign(std::size_t(n), Body{});
-    for (int t = 0; t < n; ++t) {
-        const double* d = &all[std::size_t(kBodyWidth * t)];
-        Body& b = bodies_[std::size_t(t)];
-        b.shape = int(d[0]), b.x = {d[1], d[2], d[3]}, b.q = Eigen::Quaterniond(d[4], d[5], d[6], d[7]), b.v = {d[8], d[9], d[10]}, b.w = {d[11], d[12], d[13]};
-    }
-    // Our engine's order: its contact list is sorted by (a, b), wall sides (b < 0) first.
-    std::sort(gathered.begin(), gathered.end(), [](const ContactRecord& x, const ContactRecord& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
-    records_ = std::move(gathered);
-    wallState_ = walls_->walls();
-    elastic_ = eAll;
-    steps_ = long(lmp_->update->ntimestep);
-}
-
-void LiggghtsEngine::save(const std::string& dir)
-{
-    Message m;
-    m.op = kSave;
-    m.strings = {std::filesystem::absolute(dir).lexically_normal().string()};
-    broadcast(m);
-    execute(m);
-}
-
-void LiggghtsEngine::doSave(const std::string& dir)
-{
-    // write_restart to a temporary name, then the leader renames it: restart_STEP.bin, the two newest kept
-    // (checkpoint.bin names the step it needs).
-    const long step = long(lmp_->update->ntimestep);
-    const std::string tmp = dir + "/liggghts/restart.tmp";
-    command("write_restart " + tmp);
-    if (rank_ != 0) return;
-    std::filesystem::rename(tmp, restartPath(dir, step));
-    std::vector<long> steps;
-    for (const auto& e : std::filesystem::directory_iterator(dir + "/liggghts")) {
-        const std::string f = e.path().filename().string();
-        if (f.rfind("restart_", 0) == 0 && f.size() > 12 && f.substr(f.size() - 4) == ".bin") steps.push_back(std::atol(f.c_str() + 8));
-    }
-    std::sort(steps.begin(), steps.end());
-    for (std::size_t k = 0; k + 2 < steps.size(); ++k) std::filesystem::remove(restartPath(dir, steps[k]));
 }
 
 LiggghtsEngineSeries::~LiggghtsEngineSeries()

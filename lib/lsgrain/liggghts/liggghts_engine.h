@@ -7,9 +7,12 @@
 // ends (the leader's destructor). Kept in the run folder's liggghts/: the shapes as .vdb files and
 // shapes.txt (pair_style lsgrain's library, loaded once per rank), log.liggghts, and restart.bin
 // (the checkpoint, written beside checkpoint.bin). One lsgrain thread per rank.
+// A periodic Simulation runs in a `boundary p p p` box with fix lsgrain/cell (its cell, image
+// counts and cell servo) in place of fix lsgrain/walls.
 // Units: SI.
 #pragma once
 #include "lsgrain/dem/contact_law.h"
+#include "lsgrain/dem/periodic_cell.h"
 #include "lsgrain/dem/rigid_body.h"
 #include "lsgrain/triaxial/triaxial_config.h"
 #include "lsgrain/triaxial/triaxial_engine.h"
@@ -26,6 +29,7 @@ class LAMMPS;
 
 namespace lsgrain {
 
+class FixLsgrainCell;
 class FixLsgrainWalls;
 class PairLsgrain;
 
@@ -58,6 +62,7 @@ public:
     bool leader() const { return rank_ == 0; }
 
 private:
+    static constexpr int kBodyWidth = 14;  // numbers per body sent and gathered: shape, x3, q (w x y z), v3, w3
     enum Op : int { kStart = 1, kResume, kControl, kRun, kCopy, kSave, kEnd };
     struct Message {
         int op = 0;
@@ -72,18 +77,21 @@ private:
     std::string pairStyleCommand(const std::string& dir, double margin) const;
     void defineStyles(const std::string& pairStyle, double dt);
     void defineIntegrator(const Damping& damping);
+    void defineCell();
     void doStart(const Message& m);
     void doResume(const Message& m);
     void doControl(const Message& m);
     void doCopy(bool contacts);
     void doSave(const std::string& dir);
+    static std::string restartPath(const std::string& dir, long step);
 
     MPI_Comm comm_;
     int rank_ = 0, size_ = 1;
     LiggghtsEngineOptions o_;
     LAMMPS_NS::LAMMPS* lmp_ = nullptr;
     PairLsgrain* pair_ = nullptr;
-    FixLsgrainWalls* walls_ = nullptr;
+    FixLsgrainWalls* walls_ = nullptr;  // walled runs
+    FixLsgrainCell* cell_ = nullptr;     // periodic runs
     std::string dir_;
     bool ended_ = false;
     long steps0_ = 0;
@@ -91,6 +99,9 @@ private:
     std::vector<Body> bodies_;
     std::vector<Wall> wallState_;
     std::vector<ContactRecord> records_;
+    PeriodicCell cellState_;
+    std::vector<Eigen::Vector3i> images_;
+    Eigen::Vector3d modulus_ = Eigen::Vector3d::Zero();
     double elastic_ = 0, time_ = 0, dt_ = 0;
     long steps_ = 0;
 };

@@ -1,5 +1,6 @@
 #include "lsgrain/liggghts/pair_lsgrain.h"
 #include "lsgrain/liggghts/collective.h"
+#include "lsgrain/liggghts/fix_lsgrain_cell.h"
 
 #include "lsgrain/dem/shape_library.h"
 #include "lsgrain/error.h"
@@ -7,6 +8,7 @@
 #include "atom.h"
 #include "atom_vec_ellipsoid.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "memory.h"
@@ -20,6 +22,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <unordered_set>
 
 using namespace LAMMPS_NS;
 
@@ -148,6 +151,10 @@ void PairLsgrain::init_style()
     if (!atom->tag_enable) error->all(FLERR, "pair lsgrain needs atom IDs");
     ellipsoids_ = static_cast<const AtomVecEllipsoid*>(atom->style_match("ellipsoid"));
     checkAtoms();
+    cell_ = nullptr;
+    for (int k = 0; k < modify->nfix; ++k)
+        if (auto* c = dynamic_cast<FixLsgrainCell*>(modify->fix[k])) cell_ = c;
+    comm_forward = cell_ ? 3 : 0;
     if (modify->find_fix("contacthistory") < 0) {
         const char* a[] = {"contacthistory", "all", "contacthistory", "4", "shearx", "0", "sheary", "0", "shearz", "0", "sliding", "0"};
         modify->add_fix(12, const_cast<char**>(a));
@@ -190,7 +197,14 @@ void PairLsgrain::compute(int eflag, int vflag)
     const PairContactOptions po{margin_, s_.bothDirections, s_.friction};
     contactsLast = samplesLast = rebuildsLast = 0;
     records.clear();
+    cellTerms.clear();
     elasticEnergy = 0;
+    std::unordered_set<std::uint64_t> touching;
+    if (cell_) {  // every ghost learns its owner's own position (pack_comm)
+        own_.resize(std::size_t(nlocal + atom->nghost));
+        for (int i = 0; i < nlocal; i++) own_[std::size_t(i)] = Eigen::Vector3d(atom->x[i][0], atom->x[i][1], atom->x[i][2]);
+        comm->forward_comm_pair(this);
+    }
     for (int ii = 0; ii < list->inum; ii++) {
         const int i = list->ilist[ii];
         const int* jl = list->firstneigh[i];
@@ -200,13 +214,22 @@ void PairLsgrain::compute(int eflag, int vflag)
             const int a = tag[i] < tag[j] ? i : j, b = a == i ? j : i;
             double* h = &hist[i][kPairHistory * jj];
             const Shape &sa = shapeOfType(atom->type[a]), &sb = shapeOfType(atom->type[b]);
-            const Body A = body(a), B = body(b);
+            Body A = body(a), B = body(b);
+            Eigen::Vector3d shift = Eigen::Vector3d::Zero();
+            if (cell_) {  // Simulation::evaluate: a at its own position, b's image, total velocities
+                const PeriodicCell& cell = cell_->cell();
+                A.x = own_[std::size_t(a)], B.x = own_[std::size_t(b)];
+                shift = cell.H * (imageOf(b) - imageOf(a)).cast<double>();
+                B.x += shift;
+                A.v += cell.flow(A.x), B.v += cell.flow(B.x);
+            }
             if ((A.x - B.x).norm() >= sa.boundingRadius() + sb.boundingRadius()) {
                 touch[i][jj] = 0;
                 std::fill(h, h + kPairHistory, 0.0);
                 continue;
             }
-            CachedNodes& cached = cache_[(std::uint64_t(std::uint32_t(tag[a])) << 32) | std::uint32_t(tag[b])];
+            const std::uint64_t key = (std::uint64_t(std::uint32_t(tag[a])) << 32) | std::uint32_t(tag[b]);
+            CachedNodes& cached = cache_[key];
             cached.used = pass_;
             ContactHistory ch;
             ch.shear = Eigen::Vector3d(h[0], h[1], h[2]);
@@ -242,11 +265,42 @@ void PairLsgrain::compute(int eflag, int vflag)
             if (a < nlocal) {  // as Simulation::forces records it
                 records.push_back(contactRecord(tag[a] - 1, tag[b] - 1, e, ch.sliding));
                 elasticEnergy += e.force.energy;
+                if (cell_) {
+                    // Contact histories and node lists are kept per pair of tags: one touching image a pass.
+                    if (!touching.insert(key).second)
+                        error->one(FLERR, ("pair lsgrain: atoms " + std::to_string(tag[a]) + " and " + std::to_string(tag[b]) + " touch through two images at step " +
+                                           std::to_string(update->ntimestep) + ": the periodic cell is too narrow for the LIGGGHTS route (more bodies, or lsgrain's own engine)").c_str());
+                    records.back().shift = shift;
+                    const Eigen::Vector3d& xb = own_[std::size_t(b)];
+                    const Eigen::Vector3d m = affineModulusTerm(e.force.stiffness, records.back().normal, A.x - B.x);
+                    cellTerms.push_back({{A.x[0], A.x[1], A.x[2]}, {xb[0], xb[1], xb[2]}, {m[0], m[1], m[2]}});
+                }
             }
         }
     }
     if (pass_ % 100 == 0)  // forget node lists of pairs no longer in contact range (they are rebuilt on need)
         for (auto it = cache_.begin(); it != cache_.end();) it = it->second.used + 100 < pass_ ? cache_.erase(it) : std::next(it);
+}
+
+Eigen::Vector3i PairLsgrain::imageOf(int i) const
+{
+    if (i < atom->nlocal) return Eigen::Vector3i::Zero();
+    const Eigen::Vector3d d = Eigen::Vector3d(atom->x[i][0], atom->x[i][1], atom->x[i][2]) - own_[std::size_t(i)];
+    return Eigen::Vector3i(int(std::lround(d[0] / domain->prd[0])), int(std::lround(d[1] / domain->prd[1])), int(std::lround(d[2] / domain->prd[2])));
+}
+
+int PairLsgrain::pack_comm(int n, int* list, double* buf, int, int*)
+{
+    // The owner's position without the periodic shift that LIGGGHTS adds to the ghost's x. Returns
+    // the numbers per atom (LIGGGHTS's Comm::forward_comm_pair multiplies by the atom count).
+    for (int k = 0; k < n; ++k)
+        for (int d = 0; d < 3; ++d) buf[3 * k + d] = own_[std::size_t(list[k])][d];
+    return 3;
+}
+
+void PairLsgrain::unpack_comm(int n, int first, double* buf)
+{
+    for (int k = 0; k < n; ++k) own_[std::size_t(first + k)] = Eigen::Vector3d(buf[3 * k], buf[3 * k + 1], buf[3 * k + 2]);
 }
 
 void PairLsgrain::addLoad(int atom, long key, const Eigen::Vector3d& f, const Eigen::Vector3d& t)

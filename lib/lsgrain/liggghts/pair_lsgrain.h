@@ -14,6 +14,11 @@
 // orientation, newtonflag 0) in LIGGGHTS's contact-history fix; the node lists in a rank-local
 // cache keyed by the two tags (dem/pair_contact.h says why). Re-issuing pair_style lsgrain with
 // the same library changes the law (e.g. friction 0 -> 0.5 between stages) and keeps both.
+// With fix lsgrain/cell (a periodic cell) each pass first sends every ghost its owner's own
+// position (forward communication): a pair is evaluated with the lower tag at its own position
+// and the other body at its own plus the cell's H times their image difference, and velocities
+// are fluctuations plus the cell's mean flow, Simulation::evaluate's arithmetic on both ranks of
+// a pair, whichever of them is the ghost.
 #pragma once
 #include "lsgrain/dem/contact_law.h"
 #include "lsgrain/dem/contact_record.h"
@@ -24,6 +29,10 @@
 
 namespace LAMMPS_NS {
 class AtomVecEllipsoid;
+}
+
+namespace lsgrain {
+class FixLsgrainCell;
 }
 
 #include <cstdint>
@@ -73,6 +82,8 @@ public:
     void write_restart(FILE* fp) override;
     void read_restart(FILE* fp, const int major, const int minor) override;
     void* extract(const char* name, int& dim) override;
+    int pack_comm(int n, int* list, double* buf, int pbc_flag, int* pbc) override;
+    void unpack_comm(int n, int first, double* buf) override;
 
     const std::vector<std::shared_ptr<const Shape>>& shapes() const { return shapes_; }
     const Shape& shapeOfType(int type) const { return *shapes_[std::size_t(type - 1)]; }
@@ -110,6 +121,12 @@ public:
     /// tag k + 1; and their elastic energy (J).
     std::vector<ContactRecord> records;
     double elasticEnergy = 0;
+    /// In a periodic cell, per record: a's position, b's own (before the shift; m) and the
+    /// contact's affineModulusTerm (N m), for fix lsgrain/cell's sums.
+    struct CellTerm {
+        double xa[3], xb[3], modulus[3];
+    };
+    std::vector<CellTerm> cellTerms;
 
 private:
     struct CachedNodes {
@@ -119,6 +136,7 @@ private:
     void allocate();
     void apply(const std::vector<std::string>& args);
     void checkAtoms();
+    Eigen::Vector3i imageOf(int i) const;  // periodic: which image of its owner atom i is (0 for local atoms)
 
     LiggghtsPairSettings s_;
     std::vector<std::string> args_;
@@ -129,6 +147,8 @@ private:
     std::vector<Load> loads_;
     mutable const LAMMPS_NS::AtomVecEllipsoid* ellipsoids_ = nullptr;  // the hybrid style's ellipsoid part (body())
     long pass_ = 0;
+    FixLsgrainCell* cell_ = nullptr;
+    std::vector<Eigen::Vector3d> own_;  // periodic: each local and ghost atom's owner's position (m)
 };
 
 }  // namespace lsgrain

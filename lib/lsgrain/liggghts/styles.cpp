@@ -1,4 +1,5 @@
 #include "lsgrain/liggghts/styles.h"
+#include "lsgrain/liggghts/fix_lsgrain_cell.h"
 #include "lsgrain/liggghts/fix_lsgrain_nve.h"
 #include "lsgrain/liggghts/fix_lsgrain_walls.h"
 #include "lsgrain/liggghts/pair_lsgrain.h"
@@ -57,6 +58,7 @@ Pair* createPair(LAMMPS* l) { return new PairLsgrain(l); }
 Fix* createHistory(LAMMPS* l, int n, char** a) { return new FixLsgrainHistory(l, n, a); }
 Fix* createNve(LAMMPS* l, int n, char** a) { return new FixLsgrainNve(l, n, a); }
 Fix* createWalls(LAMMPS* l, int n, char** a) { return new FixLsgrainWalls(l, n, a); }
+Fix* createCell(LAMMPS* l, int n, char** a) { return new FixLsgrainCell(l, n, a); }
 
 }  // namespace
 
@@ -67,6 +69,7 @@ void registerLiggghtsStyles(LAMMPS* lmp)
     (*fixes)["contacthistory"] = &createHistory;
     (*fixes)["lsgrain/nve"] = &createNve;
     (*fixes)["lsgrain/walls"] = &createWalls;
+    (*fixes)["lsgrain/cell"] = &createCell;
 }
 
 }  // namespace lsgrain

@@ -89,9 +89,6 @@ void TriaxialRun::Impl::build(bool resume)
     // Every check that can fail comes before the first file: folder, checkpoint,
     // shapes, memory, the time step's stability and initial overlaps (computeForces).
     checkRunFolder(dir, resume);
-    if (c.periodic() && setup.engine)
-        throw Error((c.path.empty() ? std::string("triaxial") : c.path) + ": boundary.kind = \"periodic\" runs on lsgrain's own engine only (`lsgrain triaxial`): "
-                    "the LIGGGHTS route has no periodic cell yet");
     if (c.breakage && setup.engine)
         throw Error((c.path.empty() ? std::string("triaxial") : c.path) + ": breakage.enabled: grain breakage runs on lsgrain's own engine only "
                     "(`lsgrain triaxial`): the LIGGGHTS route keeps its atoms' shapes fixed and cannot add fragments with shapes of their own");
@@ -270,12 +267,7 @@ void TriaxialRun::Impl::controlBoundary(double dt)
     const bool compression = st.stage == TriaxialStage::Compression;
     if (c.periodic()) {  // the cell's strain rates: sigma_0 on every axis, or on the lateral ones with z at the shear rate
         const CellServo cs{c.confining, c.servoAlpha, c.servoMaxSpeed};
-        const Eigen::Vector3d L = box(), M = sim->cellModulus();
-        const Eigen::Matrix3d s = loveWeber(false);
-        Eigen::Matrix3d G = Eigen::Matrix3d::Zero();
-        for (int a = 0; a < 3; ++a) G(a, a) = cs.strainRate(s(a, a), M[a], L[a], dt);
-        if (!compression) G(2, 2) = -c.strainRate * st.H0 / L.z();  // the height shrinks at strain_rate x H0, as the top wall moves
-        sim->setVelocityGradient(G);
+        sim->setVelocityGradient(triaxialCellGradient(cs, !compression, c.strainRate * st.H0, loveWeber(false), sim->cellModulus(), box(), dt));
         return;
     }
     if (compression) {
@@ -369,6 +361,7 @@ void TriaxialRun::runEngineSteps()
         copy(withContacts);
         if (due(n, m.c.outputEvery)) m.writeRow();
         if (due(n, m.c.vtkEvery) || due(n, m.c.contactsEvery)) m.snapshot();
+        if (m.c.periodic() && m.st.stage == TriaxialStage::Compression && n % 100 == 0 && !withContacts) copy(true);  // compressed(): the cell's stress
         if (m.st.stage == TriaxialStage::Compression && n % 100 == 0 && m.compressed()) {
             if (!withContacts) copy(true);
             m.writeRow();
