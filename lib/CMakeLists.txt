@@ -119,15 +119,17 @@ add_library(lsgrain
   lsgrain/breakage/grain_breakage.cpp
   lsgrain/breakage/breakage_indices.cpp
   lsgrain/progress_printer.cpp
+  lsgrain/study/seed_statistics.cpp
 )
-# The clump stage compiles file by file (changes to one do not rebuild a unity batch).
+# The clump stage compiles file by file (changes to one do not rebuild a unity batch), and the
+# light files added after it.
 set_source_files_properties(
   lsgrain/clumps/interior_distance.cpp lsgrain/clumps/sphere_candidates.cpp lsgrain/clumps/clump_coverage.cpp
   lsgrain/clumps/sphere_clump.cpp lsgrain/clumps/clump_level_set.cpp lsgrain/clumps/clump_fidelity.cpp
   lsgrain/clumps/clump_frame.cpp lsgrain/clumps/clump_formats.cpp lsgrain/clumps/export_clumps.cpp
   lsgrain/breakage/split_level_set.cpp lsgrain/breakage/fragment_body.cpp lsgrain/breakage/breakage_criterion.cpp
   lsgrain/breakage/grain_stress.cpp lsgrain/breakage/weibull_fit.cpp lsgrain/breakage/crush_test.cpp lsgrain/breakage/crush_series.cpp
-  lsgrain/breakage/grain_breakage.cpp lsgrain/breakage/breakage_indices.cpp
+  lsgrain/breakage/grain_breakage.cpp lsgrain/breakage/breakage_indices.cpp lsgrain/study/seed_statistics.cpp
   PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 add_library(lsgrain::lsgrain ALIAS lsgrain)
 target_include_directories(lsgrain PUBLIC

@@ -5,7 +5,9 @@ specimens under two contact laws, docs/validation.md "Contact law: node vs deepe
     /usr/bin/python3 scripts/compare_studies.py STUDY_DIR [STUDY_DIR ...]
 
 Reads each STUDY_DIR/levels.csv (lsgrain study triaxial) and, per level, A*/summary.json for the
-step count and time step. Writes the table to standard output; levels in the first study's order.
+step count and time step (with study.seeds: A*/seed_*/summary.json, the steps summed over the seeds,
+and the values are the seeds' means with their 95 % half-widths after ±). Writes the table to
+standard output; levels in the first study's order.
 """
 import csv
 import json
@@ -27,10 +29,13 @@ def main(dirs):
         try:
             with open(path) as f:
                 for r in csv.DictReader(f):
-                    level = "A%04.1f" % float(r["level_pct"])
-                    with open(os.path.join(d, level, "summary.json")) as s:
-                        summary = json.load(s)
-                    r.update({k: summary[k] for k in ("steps", "dt_s")})
+                    level = os.path.join(d, "A%04.1f" % float(r["level_pct"]))
+                    runs = sorted(os.path.join(level, e) for e in os.listdir(level) if e.startswith("seed_")) or [level]
+                    summaries = []
+                    for run in runs:
+                        with open(os.path.join(run, "summary.json")) as s:
+                            summaries.append(json.load(s))
+                    r.update({"steps": sum(x["steps"] for x in summaries), "dt_s": summaries[0]["dt_s"]})
                     rows.setdefault(r["level_pct"], []).append((d, r))
         except (OSError, KeyError, ValueError) as e:
             sys.exit(f"compare_studies: {path}: {e}")
@@ -38,7 +43,8 @@ def main(dirs):
     print("|---" * (len(COLS) + 4) + "|")
     for level, rs in rows.items():
         for d, r in rs:
-            cells = [f.format(float(r[k])) for k, _, f in COLS] + [f"{int(r['steps']):,}", f"{float(r['dt_s']):.2e}"]
+            cells = [f.format(float(r[k])) + (" ± " + f.format(float(r[k + "_ci95"])) if k + "_ci95" in r else "") for k, _, f in COLS]
+            cells += [f"{int(r['steps']):,}", f"{float(r['dt_s']):.2e}"]
             print(f"| {level} | {os.path.basename(os.path.normpath(d))} | " + " | ".join(cells) + " |")
 
 

@@ -47,6 +47,31 @@ def name(pct):
     return "A%04.1f" % pct
 
 
+def run_name(d, pct):
+    """The run whose curves stand for the level: its folder, or with study.seeds its first seed's (A20.0/seed_1)."""
+    level = os.path.join(d, name(pct))
+    seeds = sorted((int(e[5:]), e) for e in os.listdir(level) if e.startswith("seed_") and e[5:].isdigit()) if os.path.isdir(level) else []
+    return name(pct) + "/" + seeds[0][1] if seeds else name(pct)
+
+
+# Student's t(0.975, df), df = 1..30 (the same table as lib/lsgrain/study/seed_statistics.cpp)
+T975 = [12.706205, 4.302653, 3.182446, 2.776445, 2.570582, 2.446912, 2.364624, 2.306004, 2.262157, 2.228139, 2.200985, 2.178813,
+        2.160369, 2.144787, 2.131450, 2.119905, 2.109816, 2.100922, 2.093024, 2.085963, 2.079614, 2.073873, 2.068658, 2.063899,
+        2.059539, 2.055529, 2.051831, 2.048407, 2.045230, 2.042272]
+
+
+def t975(df):
+    if df <= 30:
+        return T975[df - 1]
+    z = 1.959963985  # Cornish-Fisher beyond the table (error < 1e-4)
+    return z + (z ** 3 + z) / (4 * df) + (5 * z ** 5 + 16 * z ** 3 + 3 * z) / (96 * df * df)
+
+
+def ci(lv, key):
+    """The 95 % half-width of a level's mean over its seeds (levels.csv with study.seeds), else None."""
+    return float(lv[key + "_ci95"]) if key + "_ci95" in lv else None
+
+
 def level_label(pct):
     return "$A_l$ = %g %%" % pct
 
@@ -132,19 +157,43 @@ def masked(values, weights):
 
 
 def fit_line(x, y):
-    """Least squares y = a x + b and R^2 (None with fewer than two distinct x)."""
+    """Least squares y = a x + b: (a, b, R^2, 95 % half-width of a, of b), the half-widths None with
+    fewer than three points (no residual degree of freedom); None with fewer than two distinct x."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
     if len(x) < 2 or np.ptp(x) == 0:
         return None
     a, b = np.polyfit(x, y, 1)
     res = y - (a * x + b)
     tot = np.sum((y - y.mean()) ** 2)
-    return a, b, 1 - np.sum(res ** 2) / tot if tot > 0 else 1.0
+    r2 = 1 - np.sum(res ** 2) / tot if tot > 0 else 1.0
+    n = len(x)
+    if n < 3:
+        return a, b, r2, None, None
+    s2, sxx = np.sum(res ** 2) / (n - 2), np.sum((x - x.mean()) ** 2)
+    t = t975(n - 2)
+    return a, b, r2, t * math.sqrt(s2 / sxx), t * math.sqrt(s2 * (1.0 / n + x.mean() ** 2 / sxx))
+
+
+def phi_alpha_points(d, levels):
+    """(alpha_p, phi_c) per run for the fit: every seed's run with study.seeds (runs.csv), else each level; and what they are."""
+    runs_csv = os.path.join(d, "runs.csv")
+    if os.path.exists(runs_csv):
+        rs = rows(runs_csv)
+        return col(rs, "alpha_p_mean_deg"), col(rs, "phi_c_deg"), "%d runs (%d levels x seeds)" % (len(rs), len(levels))
+    return col(levels, "alpha_p_mean_deg"), col(levels, "phi_c_deg"), "%d levels" % len(levels)
+
+
+def fit_text(f, n):
+    a, b, r2, da, db = f
+    if da is None:
+        return "φ_c = %.3f α_p %+.2f °, R² = %.3f%s" % (a, b, r2, " (two points: exact)" if n == 2 else "")
+    return "φ_c = (%.3f ± %.3f) α_p + (%.2f ± %.2f) °, R² = %.3f (± 95 %% intervals)" % (a, da, b, db, r2)
 
 
 def fig9(figs, d, levels, colour, settings):
     fig, (a, b) = plt.subplots(2, 1, figsize=(8.8, 7.5), sharex=True)
     for lv in levels:
-        e1, qp, ev = plot_triaxial.load(os.path.join(d, name(lv["level_pct"])))
+        e1, qp, ev = plot_triaxial.load(os.path.join(d, run_name(d, lv["level_pct"])))
         c = colour[lv["level_pct"]]
         a.plot([100 * x for x in e1], qp, color=c, label=level_label(lv["level_pct"]))
         b.plot([100 * x for x in e1], [100 * x for x in ev], color=c, label=level_label(lv["level_pct"]))
@@ -176,7 +225,10 @@ def fig10(figs, levels, colour):
             ax.plot([lv["level_pct"]], [float(lv[keys[0][0]])], ls="none", marker=m, mfc="none", mec=c, ms=9, mew=1.5)
             ax.plot([lv["level_pct"]], [float(lv[keys[1][0]])], ls="none", marker=m, color=c, ms=9,
                     label=level_label(lv["level_pct"]))
-        ax.set_xlabel("abrasion level $A_l$ (% mass loss)")
+            for key in (keys[0][0], keys[1][0]):  # with study.seeds: the 95 % interval of the mean over the seeds
+                if ci(lv, key) is not None:
+                    ax.errorbar([lv["level_pct"]], [float(lv[key])], yerr=[ci(lv, key)], ls="none", color=c, capsize=4, lw=1)
+        ax.set_xlabel("abrasion level $A_l$ (% mass loss)" + ("\nerror bars: 95 % interval of the mean over the seeds" if ci(levels[0], keys[0][0]) is not None else ""))
         ax.set_ylabel(unit)
         ax.set_title("%s %s and %s against $A_l$" % (tag, keys[0][1], keys[1][1]), fontsize=10)
         ax.grid(alpha=0.3)
@@ -193,26 +245,31 @@ def fig10(figs, levels, colour):
 
 
 def alpha_points(ax, levels, colour, key, err=True):
-    """One marker per level at its mean alpha_p (error bar: the s.d. of alpha_p over the shapes)."""
+    """One marker per level at its mean alpha_p (x error bar: the s.d. of alpha_p over the shapes; y: with
+    study.seeds, the 95 % interval of the mean over the seeds)."""
     for i, lv in enumerate(levels):
         ax.errorbar([float(lv["alpha_p_mean_deg"])], [float(lv[key])], xerr=[float(lv["alpha_p_sd_deg"])] if err else None,
+                    yerr=[ci(lv, key)] if ci(lv, key) is not None else None,
                     ls="none", marker=MARKERS[i % len(MARKERS)], ms=8, capsize=4, color=colour[lv["level_pct"]],
                     label=level_label(lv["level_pct"]))
 
 
-def fig11(figs, levels, colour):
+def fig11(figs, d, levels, colour):
     fig, ax = plt.subplots(figsize=(6.5, 4.8))
     alpha_points(ax, levels, colour, "phi_c_deg")
-    x, y = col(levels, "alpha_p_mean_deg"), col(levels, "phi_c_deg")
+    x, y, what = phi_alpha_points(d, levels)
     f = fit_line(x, y)
     extra = {}
     if f:
-        a, b, r2 = f
+        a, b, r2, da, db = f
         xs = np.linspace(x.min() - col(levels, "alpha_p_sd_deg").max(), x.max() + col(levels, "alpha_p_sd_deg").max(), 2)
-        note = " (2 points: exact)" if len(x) == 2 else ""
-        ax.plot(xs, a * xs + b, "k--", lw=1, label="least squares: $\\varphi_c$ = %.3f $\\alpha_p$ %+.2f°, $R^2$ = %.3f%s" % (a, b, r2, note))
-        extra = dict(slope=a, intercept=b, r2=r2)
-    ax.set_xlabel(ALPHA_P + "\nmean over the shapes, error bar: s.d.")
+        if da is None:
+            text = "$\\varphi_c$ = %.3f $\\alpha_p$ %+.2f°, $R^2$ = %.3f%s" % (a, b, r2, " (2 points: exact)" if len(x) == 2 else "")
+        else:
+            text = "$\\varphi_c$ = (%.3f ± %.3f) $\\alpha_p$ + (%.1f ± %.1f)°\n$R^2$ = %.3f, %s, ± 95 %%" % (a, da, b, db, r2, what)
+        ax.plot(xs, a * xs + b, "k--", lw=1, label="least squares: " + text)
+        extra = dict(slope=a, intercept=b, r2=r2, slope_ci95=da, intercept_ci95=db, points=len(x))
+    ax.set_xlabel(ALPHA_P + "\nmean over the shapes, error bar: s.d." + ("; y: 95 % interval over the seeds" if ci(levels[0], "phi_c_deg") is not None else ""))
     ax.set_ylabel("critical friction angle $\\varphi_c$ (deg)")
     ax.set_title("$\\varphi_c$ against $\\alpha_p$", fontsize=10)
     ax.grid(alpha=0.3)
@@ -228,7 +285,7 @@ def fig13(figs, d, levels, settings):
     cmap = plt.get_cmap("viridis")
     fig, axs = plt.subplots(2, len(pair), figsize=(6.2 * len(pair), 7.5), sharex=True, sharey="row", squeeze=False)
     for j, pct in enumerate(pair):
-        micro = load_micro(os.path.join(d, name(pct)))
+        micro = load_micro(os.path.join(d, run_name(d, pct)))
         e1 = [100 * float(r["eps1"]) for r in micro]
         p = col(micro, "p_bodies_Pa")
         a, b = axs[0][j], axs[1][j]
@@ -288,7 +345,7 @@ def fig14(figs, levels, colour):
 def fig15(figs, d, levels, colour, settings):
     fig, (a, b) = plt.subplots(1, 2, figsize=(11.5, 4.6))
     for lv in levels:
-        micro = load_micro(os.path.join(d, name(lv["level_pct"])))
+        micro = load_micro(os.path.join(d, run_name(d, lv["level_pct"])))
         e1, fn = [100 * float(r["eps1"]) for r in micro], col(micro, "mean_fn_N")
         c = colour[lv["level_pct"]]
         a.plot(e1, col(micro, "I_m"), color=c, lw=0.6, alpha=0.35)
@@ -402,15 +459,15 @@ def report(d, levels, settings, drawn):
         lines.append("- %s: δ̄/D50 = %s at the end of compression (%s 1e-3), %s at the critical state (%s 1e-3): %s" % (
             name(lv["level_pct"]), fmt(end), "<" if end < 1e-3 else "≥", fmt(crit), "<" if crit < 1e-3 else "≥",
             "rigid" if float(lv["rigid"]) == 1 else "**not rigid**"))
-    x, y = col(levels, "alpha_p_mean_deg"), col(levels, "phi_c_deg")
+    x, y, what = phi_alpha_points(d, levels)
     f = fit_line(x, y)
-    lines += ["", "## Trends", "",
+    seeded = ci(levels[0], "phi_c_deg") is not None
+    lines += ["", "## Trends", ""] + (["With study.seeds: each level's values are means over %d seeds (runs.csv holds every run's row); "
+                                       "± is the 95 %% interval of the mean (Student's t)." % int(float(levels[0]["seeds"])), ""] if seeded else []) + [
               "- φ_c from %s: %s °" % (" → ".join(level_label(lv["level_pct"]).replace("$", "") for lv in levels),
-                                      " → ".join("%.1f" % float(lv["phi_c_deg"]) for lv in levels)),
+                                      " → ".join("%.1f" % float(lv["phi_c_deg"]) + (" ± %.1f" % ci(lv, "phi_c_deg") if seeded else "") for lv in levels)),
               "- e0: %s; e_c: %s" % (" → ".join(fmt(lv["e0"]) for lv in levels), " → ".join(fmt(lv["e_c"]) for lv in levels)),
-              "- φ_c against α_p (least squares over %d levels): %s" % (
-                  len(levels), "φ_c = %.3f α_p %+.2f °, R² = %.3f%s" % (f[0], f[1], f[2], " (two points: exact)" if len(levels) == 2 else "")
-                  if f else "needs two levels of different α_p")]
+              "- φ_c against α_p (least squares over %s): %s" % (what, fit_text(f, len(x)) if f else "needs two levels of different α_p")]
     lines += ["", "## Figures", ""]
     captions = {"fig9_study": "q/p and ε_v against ε1 (Fig. 9)", "fig10_study": "φ_p, φ_c and e0, e_c against A_l (Fig. 10)",
                 "fig11_study": "φ_c against α_p, least squares and R² (Fig. 11)",
@@ -420,9 +477,10 @@ def report(d, levels, settings, drawn):
                 "fig17_study": "(q/p)_c against the Eq. 11 sum and a_*,c against α_p (Fig. 17)"}
     for s in drawn:
         lines.append("- [%s.png](%s.png): %s" % (s, s, captions[s]))
-    lines += ["", "Per level, an ordinary run folder (timeseries.csv, micro.csv, summary.json, analysis/): %s; its own "
-              "figures with `scripts/plot_triaxial.py` and `scripts/plot_micro.py`." % ", ".join(
-                  "[%s](%s/summary.json)" % (name(lv["level_pct"]), name(lv["level_pct"])) for lv in levels), ""]
+    lines += ["", "Per level, an ordinary run folder (timeseries.csv, micro.csv, summary.json, analysis/)%s: %s; its own "
+              "figures with `scripts/plot_triaxial.py` and `scripts/plot_micro.py`." % (
+                  " (the curves of Figs. 9, 13, 14 and 15a: each level's first seed)" if seeded else "", ", ".join(
+                  "[%s](%s/summary.json)" % (run_name(d, lv["level_pct"]), run_name(d, lv["level_pct"])) for lv in levels)), ""]
     path = os.path.join(d, "report.md")
     with open(path + ".tmp", "w") as f:
         f.write("\n".join(lines))
@@ -456,7 +514,7 @@ def main(argv):
     figs = Figures(d, levels)
     fig9(figs, d, levels, colour, settings)
     fig10(figs, levels, colour)
-    fig11(figs, levels, colour)
+    fig11(figs, d, levels, colour)
     fig13(figs, d, levels, settings)
     fig14(figs, levels, colour)
     fig15(figs, d, levels, colour, settings)

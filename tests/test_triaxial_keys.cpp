@@ -217,7 +217,7 @@ TEST_CASE("every study key changes the study's effective config or is refused", 
     const std::string triaxial = "[shapes]\nfiles = [\"a.stl\"]\n";
     const std::map<std::string, std::string> change{{"levels", "[0, 10]"}, {"abrasion", "\"abraded\""}, {"cfl", "0.1"},
                                                     {"redistance_every", "3"}, {"levels_at_once", "2"},
-                                                    {"breakage", "true"}};  // (refused: [breakage] is not enabled)
+                                                    {"breakage", "true"}, {"seeds", "[4, 5]"}};  // (breakage refused: [breakage] is not enabled)
     auto study = [&](const std::string& text) {
         std::ofstream(d / "s.toml") << text;
         try {

@@ -9,6 +9,7 @@
 #include "lsgrain/study/triaxial_study.h"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <filesystem>
 #include <algorithm>
 #include <fstream>
@@ -199,6 +200,70 @@ TEST_CASE("study: stopped in the second level and resumed, the table equals an u
     runTriaxialStudy(cfg, (d / "cut").string(), true);
     CHECK(readAll(d / "cut" / "levels.csv") == readAll(d / "whole" / "levels.csv"));
     CHECK(readAll(d / "cut" / "A20.0" / "timeseries.csv") == readAll(d / "whole" / "A20.0" / "timeseries.csv"));
+}
+
+TEST_CASE("study with seeds: runs.csv holds each run's own summary, levels.csv their means and intervals; resumed in a second seed the same", "[study][triaxial]")
+{
+    const fs::path d = scratch("seeds");
+    const auto cfg = readTriaxialStudyConfig(tinyConfig(d, "[study]\nlevels = [0, 20]\nseeds = [1, 2]\n").string());
+    const auto r = runTriaxialStudy(cfg, (d / "whole").string(), false);
+    REQUIRE(r.rows.size() == 2);
+    REQUIRE(r.runs.size() == 4);
+    const nlohmann::json runs = nlohmann::json::parse(readAll(d / "whole" / "runs.json"));
+    const nlohmann::json levels = nlohmann::json::parse(readAll(d / "whole" / "levels.json"));
+    REQUIRE(runs.size() == 4);
+    REQUIRE(levels.size() == 2);
+    for (int i = 0; i < 2; ++i) {
+        const std::string level = i == 0 ? "A00.0" : "A20.0";
+        std::map<std::string, std::vector<double>> x;  // per quantity, the seeds' values from their own summaries
+        for (int k = 0; k < 2; ++k) {
+            const fs::path run = d / "whole" / level / ("seed_" + std::to_string(k + 1));
+            const auto s = nlohmann::json::parse(readAll(run / "summary.json"));
+            const auto a = nlohmann::json::parse(readAll(run / "analysis" / "summary.json"));
+            const auto& row = runs[2 * i + k];
+            CHECK(row["seed"] == double(k + 1));
+            CHECK(row["level_pct"] == (i == 0 ? 0.0 : 20.0));
+            CHECK(row["e0"] == s["e0"]);  // JSON round trip: exact
+            CHECK(row["phi_c_deg"] == s["critical_state"]["phi_c_deg"]);
+            CHECK(row["e_c"] == s["critical_state"]["e_c"]);
+            CHECK(row["I_m_c"] == a["critical_state"]["I_m"]);
+            x["e0"].push_back(s["e0"]), x["phi_c_deg"].push_back(s["critical_state"]["phi_c_deg"]);
+            x["e_c"].push_back(s["critical_state"]["e_c"]), x["I_m_c"].push_back(a["critical_state"]["I_m"]);
+            // The seed is the specimen's: its effective config says so.
+            CHECK(readAll(run / "effective_config.toml").find("seed = " + std::to_string(k + 1)) != std::string::npos);
+        }
+        CHECK(x["e0"][0] != x["e0"][1]);  // two specimens, not one run twice
+        const auto& row = levels[i];
+        CHECK(row["seeds"] == 2.0);
+        CHECK(row["alpha_p_mean_deg"] == runs[2 * i]["alpha_p_mean_deg"]);  // the level's shapes: the same in both runs
+        for (const auto& [q, v] : x) {
+            INFO(level << " " << q);
+            // Recomputed here: mean, sample s.d., and the half-width with t(0.975, 1) = tan(0.475 pi).
+            const double mean = (v[0] + v[1]) / 2, sd = std::abs(v[0] - v[1]) / std::sqrt(2.0);
+            const double half = std::tan(0.475 * M_PI) * sd / std::sqrt(2.0);
+            CHECK(row[q].get<double>() == Approx(mean).epsilon(1e-14));
+            CHECK(row[q + "_sd"].get<double>() == Approx(sd).epsilon(1e-12));
+            CHECK(row[q + "_ci95"].get<double>() == Approx(half).epsilon(1e-6));  // the tabulated t to 7 digits
+        }
+    }
+    // Stopped 30 steps into the second seed of the first level, then resumed: the same tables.
+    Callbacks cb;
+    int calls = 0;
+    bool inSecond = false;
+    cb.stop = [&] { return inSecond && ++calls > 30; };
+    cb.progress = [&](const Progress& p) { inSecond = p.item == "A00.0/seed_2" && p.stage != "abrasion"; };
+    REQUIRE_THROWS_AS(runTriaxialStudy(cfg, (d / "cut").string(), false, cb), Interrupted);
+    REQUIRE(fs::exists(d / "cut" / "A00.0" / "seed_1" / "analysis" / "summary.json"));
+    REQUIRE(!fs::exists(d / "cut" / "runs.csv"));
+    runTriaxialStudy(cfg, (d / "cut").string(), true);
+    CHECK(readAll(d / "cut" / "runs.csv") == readAll(d / "whole" / "runs.csv"));
+    CHECK(readAll(d / "cut" / "levels.csv") == readAll(d / "whole" / "levels.csv"));
+    // Resuming with other seeds is refused.
+    const auto other = readTriaxialStudyConfig(tinyConfig(d, "[study]\nlevels = [0, 20]\nseeds = [1, 3]\n").string());
+    REQUIRE_THROWS_WITH(runTriaxialStudy(other, (d / "cut").string(), true), Contains("study.seeds differs from the stopped study's"));
+    // Bad seeds: one line naming the key.
+    for (const char* bad : {"[]", "[1, 1]", "[-1]", "[\"a\"]", "[1.5]", "3"})
+        REQUIRE_THROWS_WITH(readTriaxialStudyConfig(tinyConfig(d, std::string("[study]\nseeds = ") + bad + "\n").string()), Contains("study.toml: study.seeds: "));
 }
 
 TEST_CASE("study with breakage: every level breaks grains, the table holds what broke", "[study][triaxial][breakage]")

@@ -3,7 +3,10 @@
 # as tinyConfig in tests/test_triaxial_study.cpp), then scripts/plot_study_triaxial.py --dump: every
 # PNG exists with the pixel size dumped (read from its header), every level is named in the legend
 # of each per-level figure, fig13 draws the fresh and the 20 % specimen, report.md links every figure;
-# scripts/compare_studies.py prints every level of two studies with levels.csv's values.
+# scripts/compare_studies.py prints every level of two studies with levels.csv's values. With
+# study.seeds (three seeds): fig11's phi_c-alpha_p fit runs over the six runs with slope and
+# intercept intervals equal to a recomputation here, report.md and compare_studies.py give the
+# means with their 95 % half-widths.
 # Exit 77 (skipped) where Debian's python3-matplotlib is absent.
 # usage: study_triaxial_plots.sh LSGRAIN_BINARY SOURCE_DIR WORK_DIR
 set -euo pipefail
@@ -136,4 +139,45 @@ if errors:
 EOF
 "$py" "$src/scripts/compare_studies.py" "$work/nowhere" >/dev/null 2>"$work/log" && fail "compare_studies.py: a missing study accepted"
 grep -q "nowhere/levels.csv" "$work/log" || fail "compare_studies.py: the error does not name the file: $(cat "$work/log")"
+# The same study with three seeds per level.
+sed 's/^levels = \[0, 20\]$/levels = [0, 20]\nseeds = [1, 2, 3]/' "$work/study.toml" > "$work/seeds.toml"
+grep -q "^seeds = " "$work/seeds.toml" || fail "seeds.toml: no seeds line"
+sout=$work/seeds
+"$bin" study triaxial "$work/seeds.toml" --out "$sout" 2>"$work/log" || fail "seeded study run: $(cat "$work/log")"
+"$py" "$src/scripts/plot_study_triaxial.py" "$sout" --dump "$work/sdrawn.json" >"$work/splot.log" 2>&1 \
+  || fail "plot_study_triaxial.py on the seeded study: $(cat "$work/splot.log")"
+"$py" "$src/scripts/compare_studies.py" "$sout" >"$work/scompare.md" 2>"$work/log" || fail "compare_studies.py, seeds: $(cat "$work/log")"
+"$py" - "$sout" "$work/sdrawn.json" "$work/scompare.md" <<'EOF'
+import csv, json, math, os, sys
+import numpy as np
+out, dump, md = sys.argv[1:4]
+f11 = json.load(open(dump))["figures"]["fig11_study"]
+runs = list(csv.DictReader(open(os.path.join(out, "runs.csv"))))
+levels = list(csv.DictReader(open(os.path.join(out, "levels.csv"))))
+errors = []
+if len(runs) != 6 or sorted({r["seed"] for r in runs}) != ["1", "2", "3"]:
+    errors.append("runs.csv: %d rows, seeds %s" % (len(runs), sorted({r["seed"] for r in runs})))
+# The fit recomputed: ordinary least squares over the 6 runs, t(0.975, 4) = 2.776445.
+x = np.array([float(r["alpha_p_mean_deg"]) for r in runs]); y = np.array([float(r["phi_c_deg"]) for r in runs])
+a, b = np.polyfit(x, y, 1)
+s2 = np.sum((y - a * x - b) ** 2) / 4; sxx = np.sum((x - x.mean()) ** 2)
+da, db = 2.776445 * math.sqrt(s2 / sxx), 2.776445 * math.sqrt(s2 * (1 / 6 + x.mean() ** 2 / sxx))
+for k, want in (("slope", a), ("intercept", b), ("slope_ci95", da), ("intercept_ci95", db)):
+    got = f11.get(k)
+    if got is None or abs(got - want) > 1e-6 * max(1.0, abs(want)):  # runs.csv holds 9 digits
+        errors.append("fig11: %s %s, recomputed %s" % (k, got, want))
+if f11.get("points") != 6:
+    errors.append("fig11: the fit over %s points, not the 6 runs" % f11.get("points"))
+if "±" not in " ".join(f11.get("legend_labels", [])):
+    errors.append("fig11: no interval in the legend: %s" % f11.get("legend_labels"))
+report = open(os.path.join(out, "report.md")).read()
+if "95 % interval of the mean" not in report or "± %.1f" % float(levels[0]["phi_c_deg_ci95"]) not in report:
+    errors.append("report.md: no seeds note or phi_c interval")
+text = open(md).read()
+if "%.1f ± %.1f" % (float(levels[0]["phi_c_deg"]), float(levels[0]["phi_c_deg_ci95"])) not in text:
+    errors.append("compare_studies.py: no 'phi_c ± ci' cell for the fresh level: %s" % text.splitlines()[2:3])
+if errors:
+    print("FAIL: " + "\nFAIL: ".join(errors))
+    sys.exit(1)
+EOF
 echo "study triaxial plots: ok"

@@ -7,6 +7,7 @@
 #include "lsgrain/io/staging_folder.h"
 #include "lsgrain/io/text_file.h"
 #include "lsgrain/micro/analyze_run.h"
+#include "lsgrain/study/seed_statistics.h"
 #include "lsgrain/triaxial/effective_config.h"
 #include "lsgrain/triaxial/triaxial_run.h"
 
@@ -53,6 +54,24 @@ std::vector<std::string> freshShapes(const TriaxialConfig& c)
     return c.files;
 }
 
+/// One triaxial run of the study: a level, with one of study.seeds where it has them.
+struct StudyRun {
+    std::size_t level = 0;
+    bool seeded = false;
+    unsigned seed = 0;
+    std::string name;  ///< A20.0, or A20.0/seed_3: the run folder under the study's and the progress item
+};
+
+std::vector<StudyRun> studyRuns(const TriaxialStudyConfig& c)
+{
+    std::vector<StudyRun> runs;
+    for (std::size_t i = 0; i < c.levelsPct.size(); ++i) {
+        if (c.seeds.empty()) runs.push_back({i, false, c.triaxial.seed, levelName(c.levelsPct[i])});
+        for (unsigned s : c.seeds) runs.push_back({i, true, s, levelName(c.levelsPct[i]) + "/seed_" + std::to_string(s)});
+    }
+    return runs;
+}
+
 bool levelFinished(const std::string& runDir)
 {
     std::ifstream f(runDir + "/summary.json");
@@ -66,7 +85,7 @@ bool levelFinished(const std::string& runDir)
 
 nlohmann::json settingsJson(const TriaxialStudyConfig& c, const std::string& abrasionDir)
 {
-    return {{"config", c.triaxial.path}, {"levels_pct", c.levelsPct}, {"abrasion_folder", abrasionDir},
+    return {{"config", c.triaxial.path}, {"levels_pct", c.levelsPct}, {"seeds", c.seeds}, {"abrasion_folder", abrasionDir},
             {"abrasion_reused", !c.abrasionDir.empty()}, {"firey", {{"cfl", c.flow.cfl}, {"redistance_every", c.flow.redistanceEvery}}},
             {"critical_state", "mean over eps1 >= " + num(kCriticalStateStrain)}};
 }
@@ -109,8 +128,8 @@ void runLevelsSideBySide(const std::vector<std::size_t>& pending, int atOnce, co
 /// The study's progress: each level's fraction done, summed over the levels (thread-safe).
 class StudyProgress {
 public:
-    StudyProgress(const TriaxialStudyConfig& c, const Callbacks& cb)
-        : c_(c), cb_(cb), fraction_(c.levelsPct.size(), 0.0), t0_(std::chrono::steady_clock::now()) {}
+    StudyProgress(const TriaxialStudyConfig& c, const Callbacks& cb, const std::vector<StudyRun>& runs)
+        : c_(c), cb_(cb), runs_(runs), fraction_(runs.size(), 0.0), t0_(std::chrono::steady_clock::now()) {}
     void finished(std::size_t i) { fraction_[i] = 1.0; }
     void report(std::size_t i, const std::string& stage, double eps1, double levelFraction, double stepsPerSecond)
     {
@@ -121,13 +140,15 @@ public:
         const int levels = int(fraction_.size());
         double done = 0;
         for (double f : fraction_) done += f;
-        const double level = c_.levelsPct[i];
-        Progress p{stage, levelName(level), done, double(levels), "levels", -1, ""};
+        const double level = c_.levelsPct[runs_[i].level];
+        Progress p{stage, runs_[i].name, done, double(levels), c_.seeds.empty() ? "levels" : "runs", -1, ""};
         if (p.done > 0.02) p.remainingSeconds = elapsed / p.done * (p.total - p.done);
         char buf[240], rate[48] = "", left[48] = "";
         if (stepsPerSecond > 0) std::snprintf(rate, sizeof rate, ", %.0f steps/s", stepsPerSecond);
         if (p.remainingSeconds >= 0) std::snprintf(left, sizeof left, ", study %.0f min left", p.remainingSeconds / 60);
-        std::snprintf(buf, sizeof buf, "level %d/%d A_l %.1f %%: %s, eps1 %.3f%s%s", int(i) + 1, levels, level, stage.c_str(), eps1, rate, left);
+        const std::string seed = runs_[i].seeded ? ", seed " + std::to_string(runs_[i].seed) : "";
+        std::snprintf(buf, sizeof buf, "%s %d/%d A_l %.1f %%%s: %s, eps1 %.3f%s%s", c_.seeds.empty() ? "level" : "run", int(i) + 1, levels, level,
+                      seed.c_str(), stage.c_str(), eps1, rate, left);
         p.text = buf;
         cb_.report(p);
     }
@@ -135,6 +156,7 @@ public:
 private:
     const TriaxialStudyConfig& c_;
     const Callbacks& cb_;
+    const std::vector<StudyRun>& runs_;
     std::vector<double> fraction_;
     std::chrono::steady_clock::time_point t0_;
     std::mutex mutex_;
@@ -163,7 +185,8 @@ std::vector<std::string> prepareStudy(const TriaxialStudyConfig& c, const std::s
         } catch (const std::exception&) {
             throw Error(settingsPath + ": not valid JSON");
         }
-        for (const char* k : {"levels_pct", "abrasion_folder", "firey"})
+        if (!old.contains("seeds")) old["seeds"] = nlohmann::json::array();  // a study from before study.seeds
+        for (const char* k : {"levels_pct", "seeds", "abrasion_folder", "firey"})
             if (old[k] != settings[k]) throw Error(c.triaxial.path + ": study." + k + " differs from the stopped study's (" + settingsPath + "): resume refused");
     }
     if (c.abrasionDir.empty() && abraded.empty())
@@ -194,21 +217,24 @@ std::vector<std::string> prepareStudy(const TriaxialStudyConfig& c, const std::s
     return abradedShapes(abrasionDir, c.levelsPct);
 }
 
-/// One level: its run (resumed from its checkpoint where it has one), then its analysis.
-void runStudyLevel(const TriaxialStudyConfig& c, const std::string& dir, std::size_t i, const std::vector<std::string>& shapes,
-                   const Callbacks& cb, const std::function<bool()>& stop, StudyProgress& progress,
+/// One run of a level: resumed from its checkpoint where it has one, then its analysis.
+void runStudyLevel(const TriaxialStudyConfig& c, const std::string& dir, const std::vector<StudyRun>& runs, std::size_t i,
+                   const std::vector<std::string>& shapes, const Callbacks& cb, const std::function<bool()>& stop, StudyProgress& progress,
                    const std::function<std::shared_ptr<TriaxialEngine>()>& engine)
 {
-    const double level = c.levelsPct[i];
-    const std::string runDir = dir + "/" + levelName(level);
+    const StudyRun& sr = runs[i];
+    const double level = c.levelsPct[sr.level];
+    const std::string runDir = dir + "/" + sr.name;
     TriaxialConfig tc = c.triaxial;
     tc.defaultedSections.clear();  // named once for the study
     tc.files = shapes;
     tc.grid = levelName(level);
+    tc.seed = sr.seed;
     std::error_code e;
     const bool hasCheckpoint = fs::exists(runDir + "/checkpoint.bin", e);
     if (!hasCheckpoint) fs::remove_all(runDir, e);  // a level stopped before its first checkpoint starts again
-    Callbacks levelCb = cb.within(levelName(level));
+    if (sr.seeded) fs::create_directories(dir + "/" + levelName(level), e);
+    Callbacks levelCb = cb.within(sr.name);
     levelCb.stop = stop;
     TriaxialSetup setup;
     if (engine) setup.engine = engine();
@@ -222,14 +248,14 @@ void runStudyLevel(const TriaxialStudyConfig& c, const std::string& dir, std::si
     try {
         run.run(levelCb);
     } catch (const Interrupted&) {
-        throw Interrupted("interrupted in level " + levelName(level) + " at step " + std::to_string(run.status().steps) +
+        throw Interrupted("interrupted in level " + sr.name + " at step " + std::to_string(run.status().steps) +
                           ": checkpoint written, resume continues the study");
     }
     progress.report(i, "analysis", tc.axialStrain, 1.0, 0.0);
-    Callbacks analysisCb = cb.within(levelName(level));
+    Callbacks analysisCb = cb.within(sr.name);
     analysisCb.stop = stop;
     analyzeRun(runDir, {}, analysisCb);
-    cb.done(levelName(level));
+    cb.done(sr.name);
 }
 
 }  // namespace
@@ -239,17 +265,18 @@ TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& c, const std::st
 {
     validateStudyLevels(c.levelsPct);
     checkStudyShear(c.triaxial);
-    StudyProgress progress(c, cb);
+    const std::vector<StudyRun> runs = studyRuns(c);
+    StudyProgress progress(c, cb, runs);
     const std::vector<std::string> shapes = prepareStudy(c, dir, resume, cb);
     if (!c.triaxial.defaultedSections.empty()) lsgrain::warn(cb.warn, defaultedSectionsLine(c.triaxial, dir + "/effective_config.toml"));
-    auto runLevel = [&](std::size_t i, const std::function<bool()>& stop) { runStudyLevel(c, dir, i, shapes, cb, stop, progress, engine); };
+    auto runLevel = [&](std::size_t i, const std::function<bool()>& stop) { runStudyLevel(c, dir, runs, i, shapes, cb, stop, progress, engine); };
     std::vector<std::size_t> pending;
-    for (std::size_t i = 0; i < c.levelsPct.size(); ++i) {
-        if (!levelFinished(dir + "/" + levelName(c.levelsPct[i]))) {
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+        if (!levelFinished(dir + "/" + runs[i].name)) {
             pending.push_back(i);
         } else {
             progress.finished(i);
-            cb.done(levelName(c.levelsPct[i]));
+            cb.done(runs[i].name);
         }
     }
     int atOnce = std::min(c.levelsAtOnce, int(pending.size()));
@@ -264,9 +291,24 @@ TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& c, const std::st
     }
     TriaxialStudyResult result;
     result.dir = dir;
-    for (double level : c.levelsPct) {
+    std::vector<TableRow> runRows;
+    for (std::size_t i = 0; i < c.levelsPct.size(); ++i) {
+        const double level = c.levelsPct[i];
         const ShapeSetStats st = shapeSetStats(shapes, levelName(level), c.triaxial.density);
-        result.rows.push_back(levelRow(level, st, c.triaxial.scale, dir + "/" + levelName(level)));
+        std::vector<TableRow> seedRows;
+        for (const StudyRun& r : runs) {
+            if (r.level != i) continue;
+            TableRow row = levelRow(level, st, c.triaxial.scale, dir + "/" + r.name);
+            if (r.seeded) row.insert(row.begin() + 1, {"seed", double(r.seed)});
+            seedRows.push_back(row);
+        }
+        result.rows.push_back(c.seeds.empty() ? seedRows[0] : seedMeanRow(seedRows));
+        runRows.insert(runRows.end(), seedRows.begin(), seedRows.end());
+    }
+    result.runs = runRows;
+    if (!c.seeds.empty()) {  // every run's own row beside the levels' means
+        writeTextFile(dir + "/runs.csv", tableCsv(runRows));
+        writeTextFile(dir + "/runs.json", tableJson(runRows));
     }
     writeTextFile(dir + "/levels.csv", tableCsv(result.rows));
     writeTextFile(dir + "/levels.json", tableJson(result.rows));

@@ -2,7 +2,9 @@
 // abraded once to every level (abradeFiles, into DIR/abrasion; or an `lsgrain abrade` folder is
 // reused), then each level runs the same triaxial test (same seed, count and protocol, the shapes
 // being that level's grids) in its own run folder DIR/A20.0/ and is analysed (analyzeRun), and
-// the levels are joined in DIR/levels.csv and levels.json (level_table.h). DIR/study.json holds
+// the levels are joined in DIR/levels.csv and levels.json (level_table.h). With study.seeds every
+// level runs once per seed in DIR/A20.0/seed_S, runs.csv/.json hold every run's row and
+// levels.csv each level's means with s.d. and 95 % half-widths (study/seed_statistics.h). DIR/study.json holds
 // the settings. Levels run one after another, each on every thread, or `levels_at_once` side by
 // side, the threads shared (quicker for small specimens; the same results: docs/study_triaxial.md);
 // callbacks are then called from several threads and must be thread-safe.
@@ -27,7 +29,8 @@
 namespace lsgrain {
 
 struct TriaxialStudyResult {
-    std::vector<TableRow> rows;      ///< levels.csv
+    std::vector<TableRow> rows;      ///< levels.csv (with study.seeds: each level's means over its seeds)
+    std::vector<TableRow> runs;      ///< runs.csv with study.seeds: every run's own row (a "seed" column); else rows
     std::string dir;
 };
 

@@ -28,7 +28,7 @@ void validateStudyLevels(const std::vector<double>& levels)
 
 const std::vector<std::string>& triaxialStudyKeys()
 {
-    static const std::vector<std::string> keys = {"levels", "abrasion", "cfl", "redistance_every", "levels_at_once", "breakage"};
+    static const std::vector<std::string> keys = {"levels", "abrasion", "cfl", "redistance_every", "levels_at_once", "breakage", "seeds"};
     return keys;
 }
 
@@ -92,6 +92,7 @@ std::string effectiveStudyConfigToml(const TriaxialStudyConfig& s)
     reused ? skip("redistance_every", "nothing is abraded") : add("redistance_every", s.flow.redistanceEvery);
     add("levels_at_once", s.levelsAtOnce);
     add("breakage", s.breakage);
+    s.seeds.empty() ? skip("seeds", "not set: one run per level with specimen.seed") : add("seeds", s.seeds);
     return "# The values this study uses, defaults included (docs/study_triaxial.md); reads back as a study config.\n"
            "# shapes.grid: each level's (A00.0, A02.5, ...)\n" +
            effectiveConfigTomlOf(v);
@@ -136,6 +137,16 @@ void readStudyKey(const std::string& path, const std::string& key, const toml::n
         } else if (key == "breakage") {
             if (!v.is_boolean()) throw fail(key, "must be true or false");
             s.breakage = *v.value<bool>();
+        } else if (key == "seeds") {
+            const auto* a = v.as_array();
+            if (!a || a->empty() || a->size() > 100) throw fail(key, "must be an array of 1 to 100 integers in [0, 4294967295]");
+            s.seeds.clear();
+            for (auto&& x : *a) {
+                const auto d = x.value<std::int64_t>();
+                if (!x.is_integer() || !d || *d < 0 || *d > 4294967295LL) throw fail(key, "must be an array of 1 to 100 integers in [0, 4294967295]");
+                if (std::find(s.seeds.begin(), s.seeds.end(), unsigned(*d)) != s.seeds.end()) throw fail(key, "seed " + std::to_string(*d) + " is given twice");
+                s.seeds.push_back(unsigned(*d));
+            }
         } else if (key == "levels_at_once") {
             const auto d = v.value<std::int64_t>();
             if (!d || !v.is_integer() || *d < 1 || *d > 64) throw fail(key, "must be an integer in [1, 64]");

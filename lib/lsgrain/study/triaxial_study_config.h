@@ -8,7 +8,12 @@
 //                                         [breakage] table (which must then say enabled = true; a
 //                                         [breakage] enabled without it is refused); levels.csv gains
 //                                         broken grains, fines, B_g and B_r
-//   levels_at_once = 2                    optional: levels run side by side, the threads shared
+//   seeds     = [1, 2, 3]                 optional: every level runs once per specimen seed, in
+//                                         DIR/A20.0/seed_1, ... (without it: once, with [specimen]
+//                                         seed, in DIR/A20.0); levels.csv then holds each level's mean
+//                                         over the seeds with s.d. and 95 % half-widths, runs.csv
+//                                         every run's own row (study/seed_statistics.h)
+//   levels_at_once = 2                    optional: levels (or level-seed runs) side by side, the threads shared
 //                                         (default 1: in turn, each on every thread; faster for small
 //                                         specimens, docs/study_triaxial.md); results do not change
 // Errors: lsgrain::Error "FILE: study.KEY: problem"; also refused, since the study would not use
@@ -40,6 +45,7 @@ struct TriaxialStudyConfig {
     FireyOptions flow;                                    ///< when abrading here
     int levelsAtOnce = 1;                                 ///< levels side by side (threads shared)
     bool breakage = false;                                ///< study.breakage: levels with [breakage]
+    std::vector<unsigned> seeds;                          ///< study.seeds: specimen seeds per level (empty: [specimen] seed, one run)
 };
 
 /// Throws lsgrain::Error unless each level lies in [0, 100), they increase strictly and their
