@@ -6,7 +6,8 @@
 # scripts/compare_studies.py prints every level of two studies with levels.csv's values. With
 # study.seeds (three seeds): fig11's phi_c-alpha_p fit runs over the six runs with slope and
 # intercept intervals equal to a recomputation here, report.md and compare_studies.py give the
-# means with their 95 % half-widths.
+# means with their 95 % half-widths. scripts/check_claims.py: a verdict per claim on both studies
+# (intervals with seeds), and on synthetic tables a verdict flips where a number crosses its criterion.
 # Exit 77 (skipped) where Debian's python3-matplotlib is absent.
 # usage: study_triaxial_plots.sh LSGRAIN_BINARY SOURCE_DIR WORK_DIR
 set -euo pipefail
@@ -180,4 +181,46 @@ if errors:
     print("FAIL: " + "\nFAIL: ".join(errors))
     sys.exit(1)
 EOF
+# scripts/check_claims.py: every claim gets a verdict, with seeds an interval; synthetic tables flip verdicts.
+"$py" "$src/scripts/check_claims.py" "$sout" --out "$work/claims.csv" 2>"$work/log" || fail "check_claims.py: $(cat "$work/log")"
+"$py" - "$work/claims.csv" "$sout/levels.csv" "$src/scripts/check_claims.py" "$work" <<'EOF'
+import csv, subprocess, sys
+claims, table, script, work = sys.argv[1:5]
+errors = []
+rows = list(csv.DictReader(open(claims)))
+if len(rows) < 15 or any(r["verdict"] not in ("holds", "does not hold", "not measurable") for r in rows):
+    errors.append("claims.csv: %d rows, verdicts %s" % (len(rows), sorted({r["verdict"] for r in rows})))
+byid = {r["id"]: r for r in rows}
+levels = list(csv.DictReader(open(table)))
+want = float(levels[1]["e0"]) - float(levels[0]["e0"])
+if abs(float(byid["S5.1-c"]["value"]) - want) > 1e-3 * max(1e-3, abs(want)) or not byid["S5.1-c"]["ci95"]:
+    errors.append("S5.1-c: value %s ci %s, the table gives %g with an interval" % (byid["S5.1-c"]["value"], byid["S5.1-c"]["ci95"], want))
+def verdict(edit, cid):
+    """check_claims on a copy of the table with edit(rows) applied; the verdict of claim cid."""
+    rs = [dict(r) for r in levels]
+    edit(rs)
+    path = work + "/synthetic.csv"
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(levels[0].keys())); w.writeheader(); w.writerows(rs)
+    out = subprocess.run(["/usr/bin/python3", script, path], capture_output=True, text=True, check=True).stdout
+    return {r["id"]: r for r in csv.DictReader(out.splitlines())}[cid]["verdict"]
+def setcol(key, values):
+    def f(rs):
+        for r, v in zip(rs, values): r[key] = str(v)
+    return f
+for cid, key, good, bad in (("S5.1-a", "phi_c_deg", (30, 28), (30, 30.2)), ("S5.3-b", "I_m_c", (0.42, 0.3), (0.46, 0.3)),
+                            ("S5.1-d", "e_c", (0.8, 0.7), (0.8, 0.81)), ("S5.3-c", "I_m_c", (0.4, 0.36), (0.4, 0.3))):
+    g, b = verdict(setcol(key, good), cid), verdict(setcol(key, bad), cid)
+    if (g, b) != ("holds", "does not hold"):
+        errors.append("%s: %s %s -> %s, %s -> %s" % (cid, key, good, g, bad, b))
+if verdict(lambda rs: rs.__delitem__(1), "S5.1-a") != "not measurable":
+    errors.append("S5.1-a on one level: not 'not measurable'")
+bad = subprocess.run(["/usr/bin/python3", script, work + "/nowhere.csv"], capture_output=True, text=True)
+if bad.returncode == 0 or "nowhere.csv" not in bad.stderr:
+    errors.append("a missing table: rc %d, %r" % (bad.returncode, bad.stderr))
+if errors:
+    print("FAIL: " + "\nFAIL: ".join(errors))
+    sys.exit(1)
+EOF
+"$py" "$src/scripts/check_claims.py" "$out" > /dev/null 2>"$work/log" || fail "check_claims.py without seeds: $(cat "$work/log")"
 echo "study triaxial plots: ok"
