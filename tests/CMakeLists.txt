@@ -32,6 +32,7 @@ add_executable(lsgrain_tests
   test_triaxial_shapes.cpp
   test_triaxial_errors.cpp
   test_triaxial_keys.cpp
+  test_shape_set.cpp
   test_triaxial_outputs.cpp
   test_triaxial_periodic.cpp
   test_micro.cpp
@@ -76,6 +77,9 @@ add_test(NAME cli.study COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/study.sh $<
 add_test(NAME cli.study_triaxial_plots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/study_triaxial_plots.sh
          $<TARGET_FILE:lsgrain_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_study_triaxial_plots)
 set_tests_properties(cli.errors cli.vdb_readers cli.meshlab_apss cli.study cli.study_triaxial_plots PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
+add_test(NAME cli.make_shape_set COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/make_shape_set.sh $<TARGET_FILE:lsgrain_cli>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_make_shape_set)
+set_tests_properties(cli.make_shape_set PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 add_test(NAME cli.errors_triaxial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors_triaxial.sh $<TARGET_FILE:lsgrain_cli> ${CMAKE_CURRENT_BINARY_DIR}/cli_errors_triaxial)
 set_tests_properties(cli.errors_triaxial PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 add_test(NAME cli.triaxial_periodic COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/triaxial_periodic.sh $<TARGET_FILE:lsgrain_cli>

@@ -59,6 +59,7 @@ std::map<std::string, Change> changes()
     const Tables breaks{{"breakage", {{"enabled", "true"}}}};
     return {
         {"shapes.files", {"[\"b.stl\"]", {}}},       {"shapes.grid", {"\"A20.0\"", vdb}},
+        {"shapes.set", {"\"s.csv\"", {}}},  // (refused beside shapes.files: tests/test_shape_set.cpp reads sets)
         {"shapes.copies", {"3", {}}},                {"shapes.count", {"5", {}}},
         {"shapes.scale", {"2.0", {}}},               {"shapes.density", {"2600.0", {}}},
         {"shapes.nodes", {"500", {}}},               {"shapes.resolution", {"40", {}}},

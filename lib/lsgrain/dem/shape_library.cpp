@@ -16,8 +16,12 @@ namespace lsgrain {
 std::vector<std::shared_ptr<const Shape>> loadShapeLibrary(const std::vector<std::string>& files, const ShapeLibraryOptions& o)
 {
     if (files.empty()) throw Error("shape library: no files");
+    if (!o.scales.empty() && o.scales.size() != files.size())
+        throw Error("shape library: " + std::to_string(o.scales.size()) + " scales for " + std::to_string(files.size()) + " files");
     std::vector<std::shared_ptr<const Shape>> out;
-    for (const auto& f : files) try {
+    for (std::size_t i = 0; i < files.size(); ++i) try {
+        const std::string& f = files[i];
+        const double scale = o.scales.empty() ? o.scale : o.scales[i];
         openvdb::FloatGrid::Ptr g;
         if (std::filesystem::path(f).extension() == ".vdb") {
             g = readLevelSet(f, o.grid);
@@ -30,16 +34,16 @@ std::vector<std::shared_ptr<const Shape>> loadShapeLibrary(const std::vector<std
             g = makeParticle(loadMesh(f, mo), po);
         }
         // OpenVDB refuses a map this fine ("ArithmeticError: Non-zero scale values required").
-        const double dx = g->voxelSize()[0] * o.scale;
+        const double dx = g->voxelSize()[0] * scale;
         if (!(dx >= kMinVoxelSize && dx <= kMaxVoxelSize))
-            throw Error(f + ": shapes.scale = " + num(o.scale) + " gives voxels of " + num(dx) + " m, outside the " + num(kMinVoxelSize) + " to " +
+            throw Error(f + ": shapes.scale = " + num(scale) + " gives voxels of " + num(dx) + " m, outside the " + num(kMinVoxelSize) + " to " +
                         num(kMaxVoxelSize) + " m a level set may have");
-        if (o.scale != 1) {
+        if (scale != 1) {
             g = g->deepCopy();
-            const float s = float(o.scale);
+            const float s = float(scale);
             openvdb::tools::foreach (g->beginValueAll(), [s](const openvdb::FloatGrid::ValueAllIter& it) { it.setValue(*it * s); });
             g->tree().root().setBackground(g->background() * s, false);
-            g->transform().postScale(o.scale);
+            g->transform().postScale(scale);
         }
         try {
             out.push_back(std::make_shared<const Shape>(Shape::fromLevelSet(*g, {o.density, o.nodes, 1})));
@@ -47,7 +51,7 @@ std::vector<std::shared_ptr<const Shape>> loadShapeLibrary(const std::vector<std
             throw Error(f + ": " + e.what());
         }
     } catch (const openvdb::Exception& e) {  // a level set OpenVDB cannot transform or read: name the file
-        throw Error(f + ": " + e.what());
+        throw Error(files[i] + ": " + e.what());
     }
     return out;
 }

@@ -45,7 +45,7 @@ double get(const nlohmann::json& j, const std::string& path, const std::string& 
 
 }  // namespace
 
-ShapeSetStats shapeSetStats(const std::vector<std::string>& files, const std::string& grid, double density)
+ShapeSetStats shapeSetStats(const std::vector<std::string>& files, const std::string& grid, double density, const std::vector<double>& scales)
 {
     std::vector<ShapeRecord> rec(files.size());
     std::vector<double> loss(files.size(), 0.0);
@@ -59,7 +59,7 @@ ShapeSetStats shapeSetStats(const std::vector<std::string>& files, const std::st
     std::vector<double> a, f, e;
     for (std::size_t i = 0; i < rec.size(); ++i) {
         a.push_back(rec[i].indices.alphaPDeg), f.push_back(rec[i].indices.flakiness), e.push_back(rec[i].indices.elongation);
-        s.dMax = std::max(s.dMax, rec[i].indices.I);
+        s.dMax = std::max(s.dMax, rec[i].indices.I * (scales.empty() ? 1.0 : scales[i]));
         s.massLossPct += loss[i] / double(rec.size());
     }
     meanSd(a, s.alphaMean, s.alphaSd);

@@ -19,9 +19,11 @@ struct ShapeSetStats {
     double massLossPct = 0;                  ///< mean measured mass loss, %
     double alphaMean = 0, alphaSd = 0;       ///< alpha_p, deg (Eq. 1)
     double flakinessMean = 0, flakinessSd = 0, elongationMean = 0, elongationSd = 0;
-    double dMax = 0;                         ///< largest intermediate axis I among the shapes (the sieve size), m, before `scale`
+    double dMax = 0;                         ///< largest intermediate axis I among the shapes (the sieve size), m, times `scales` where given (else before `scale`)
 };
-ShapeSetStats shapeSetStats(const std::vector<std::string>& vdbFiles, const std::string& grid, double density);
+/// `scales` (optional, one per file): each shape's size factor, for D_max (the other statistics do not depend on size).
+ShapeSetStats shapeSetStats(const std::vector<std::string>& vdbFiles, const std::string& grid, double density,
+                            const std::vector<double>& scales = {});
 
 /// The row of one level. Throws lsgrain::Error naming the file when a summary is missing or
 /// lacks a value.

@@ -46,6 +46,22 @@ std::vector<std::string> abradedShapes(const std::string& dir, const std::vector
     return vdbs;
 }
 
+/// With shapes.set: the scale of each abraded shape, found by its name (stone_003.vdb from
+/// stone_003.obj); empty without a set.
+std::vector<double> abradedScales(const TriaxialConfig& c, const std::vector<std::string>& abraded)
+{
+    std::vector<double> scales;
+    if (c.fileScales.empty()) return scales;
+    for (const std::string& a : abraded) {
+        const std::string stem = fs::path(a).stem().string();
+        std::size_t k = 0;
+        while (k < c.files.size() && fs::path(c.files[k]).stem().string() != stem) ++k;
+        if (k == c.files.size()) throw Error(a + ": no shape of " + c.shapeSet + " has this name (an abrasion folder of another set?)");
+        scales.push_back(c.fileScales[k]);
+    }
+    return scales;
+}
+
 /// Mesh files of the [shapes] set (the config has expanded folders already).
 std::vector<std::string> freshShapes(const TriaxialConfig& c)
 {
@@ -228,6 +244,8 @@ void runStudyLevel(const TriaxialStudyConfig& c, const std::string& dir, const s
     TriaxialConfig tc = c.triaxial;
     tc.defaultedSections.clear();  // named once for the study
     tc.files = shapes;
+    tc.fileScales = abradedScales(c.triaxial, shapes);
+    if (!tc.fileScales.empty()) tc.shapeSet = dir + "/shape_set.csv";  // the abraded grids with their scales (runTriaxialStudy)
     tc.grid = levelName(level);
     tc.seed = sr.seed;
     std::error_code e;
@@ -268,6 +286,16 @@ TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& c, const std::st
     const std::vector<StudyRun> runs = studyRuns(c);
     StudyProgress progress(c, cb, runs);
     const std::vector<std::string> shapes = prepareStudy(c, dir, resume, cb);
+    if (!c.triaxial.fileScales.empty()) {  // each level's run names its shapes as a set: the abraded grids, the stones' scales
+        const std::vector<double> scales = abradedScales(c.triaxial, shapes);
+        std::string text = "# the abraded shapes of " + c.triaxial.shapeSet + " with their scales (lsgrain study triaxial)\nfile,scale\n";
+        char buf[40];
+        for (std::size_t k = 0; k < shapes.size(); ++k) {
+            std::snprintf(buf, sizeof buf, ",%.17g\n", scales[k]);
+            text += shapes[k] + buf;
+        }
+        writeTextFile(dir + "/shape_set.csv", text);
+    }
     if (!c.triaxial.defaultedSections.empty()) lsgrain::warn(cb.warn, defaultedSectionsLine(c.triaxial, dir + "/effective_config.toml"));
     auto runLevel = [&](std::size_t i, const std::function<bool()>& stop) { runStudyLevel(c, dir, runs, i, shapes, cb, stop, progress, engine); };
     std::vector<std::size_t> pending;
@@ -294,11 +322,12 @@ TriaxialStudyResult runTriaxialStudy(const TriaxialStudyConfig& c, const std::st
     std::vector<TableRow> runRows;
     for (std::size_t i = 0; i < c.levelsPct.size(); ++i) {
         const double level = c.levelsPct[i];
-        const ShapeSetStats st = shapeSetStats(shapes, levelName(level), c.triaxial.density);
+        const std::vector<double> scales = abradedScales(c.triaxial, shapes);
+        const ShapeSetStats st = shapeSetStats(shapes, levelName(level), c.triaxial.density, scales);
         std::vector<TableRow> seedRows;
         for (const StudyRun& r : runs) {
             if (r.level != i) continue;
-            TableRow row = levelRow(level, st, c.triaxial.scale, dir + "/" + r.name);
+            TableRow row = levelRow(level, st, scales.empty() ? c.triaxial.scale : 1.0, dir + "/" + r.name);
             if (r.seeded) row.insert(row.begin() + 1, {"seed", double(r.seed)});
             seedRows.push_back(row);
         }

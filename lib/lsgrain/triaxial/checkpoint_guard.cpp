@@ -111,6 +111,7 @@ std::string resumeConfigText(const TriaxialConfig& c)
     auto put = [&s](const char* key, const std::string& v) { s << key << " = " << v << "\n"; };
     auto putNum = [&](const char* key, double v) { put(key, g17(v)); };
     for (std::size_t i = 0; i < c.files.size(); ++i) s << "shapes.files[" << i << "] = " << c.files[i] << "\n";
+    for (std::size_t i = 0; i < c.fileScales.size(); ++i) s << "shapes.set.scale[" << i << "] = " << g17(c.fileScales[i]) << "\n";
     put("shapes.grid", c.grid);
     // copies and count as the body count they give (count = 0 means shapes x copies)
     putNum("shapes.copies", c.count > 0 ? 0 : c.copies), putNum("shapes.count", c.count);

@@ -45,11 +45,18 @@ std::vector<EffectiveConfigValue> effectiveTriaxialConfig(const TriaxialConfig& 
         v.push_back({s, k, value.dump(), "", std::move(note)});
     };
     auto skip = [&v](const char* s, const char* k, std::string why) { v.push_back({s, k, "", std::move(why), ""}); };
-    use("shapes", "files", c.files);
+    if (c.shapeSet.empty()) {
+        use("shapes", "files", c.files);
+        skip("shapes", "set", "not set: shapes.files");
+    } else {
+        use("shapes", "set", c.shapeSet, std::to_string(c.files.size()) + " shapes, each with its own scale");
+        skip("shapes", "files", "from shapes.set");
+    }
     anyVdb ? use("shapes", "grid", c.grid, c.grid.empty() ? "the first level set of each .vdb file" : "") : skip("shapes", "grid", "no .vdb file");
     c.count > 0 ? skip("shapes", "copies", "count is set") : use("shapes", "copies", c.copies, std::to_string(bodies) + " bodies");
     c.count > 0 ? use("shapes", "count", c.count) : skip("shapes", "count", "not set: shapes x copies = " + std::to_string(bodies) + " bodies");
-    use("shapes", "scale", jsonReal(c.scale)), use("shapes", "density", jsonReal(c.density)), use("shapes", "nodes", c.nodes);
+    c.shapeSet.empty() ? use("shapes", "scale", jsonReal(c.scale)) : skip("shapes", "scale", "shapes.set gives each shape its scale");
+    use("shapes", "density", jsonReal(c.density)), use("shapes", "nodes", c.nodes);
     anyMesh ? use("shapes", "resolution", c.resolution) : skip("shapes", "resolution", "no mesh in shapes.files");
     anyMesh ? use("shapes", "units", c.units) : skip("shapes", "units", "no mesh in shapes.files");
     use("contact", "mode", mode);

@@ -1,4 +1,5 @@
 #include "lsgrain/triaxial/triaxial_config.h"
+#include "lsgrain/triaxial/shape_set.h"
 
 #include "lsgrain/error.h"
 #include "lsgrain/io/input_file.h"
@@ -128,7 +129,18 @@ std::vector<std::string> shapeFiles(const Reader& r, const toml::table& t, const
 void readShapes(const Reader& r, const toml::table& t, const std::filesystem::path& dir, TriaxialConfig& c)
 {
     c.grid = r.text(t, "shapes.", "grid", "", {});
-    c.files = shapeFiles(r, t, dir, c.grid);
+    if (t.get("set")) {  // a shape-set file: the files with a scale each
+        if (t.get("files")) r.fail("shapes.files", "give shapes.set or shapes.files, not both");
+        if (t.get("scale")) r.fail("shapes.scale", "shapes.set gives each shape its own scale");
+        const auto s = t.get("set")->value<std::string>();
+        if (!s || s->empty()) r.fail("shapes.set", "must be the name of a shape-set file (CSV: file,scale)");
+        const std::filesystem::path p(*s);
+        c.shapeSet = (p.is_absolute() ? p : dir / p).lexically_normal().string();
+        const ShapeSet set = readShapeSet(c.shapeSet);
+        c.files = set.files, c.fileScales = set.scales;
+    } else {
+        c.files = shapeFiles(r, t, dir, c.grid);
+    }
     const bool anyVdb = std::any_of(c.files.begin(), c.files.end(), isVdb);
     const bool anyMesh = !std::all_of(c.files.begin(), c.files.end(), isVdb);
     // A value the run would not use is refused, not dropped.
@@ -274,7 +286,7 @@ TriaxialConfig buildConfig(const toml::table& root, const std::string& path, con
 const std::vector<TriaxialConfigSection>& triaxialConfigKeys()
 {
     static const std::vector<TriaxialConfigSection> keys = {
-        {"shapes", {"files", "grid", "copies", "count", "scale", "density", "nodes", "resolution", "units"}},
+        {"shapes", {"files", "set", "grid", "copies", "count", "scale", "density", "nodes", "resolution", "units"}},
         {"contact", {"mode", "kn", "ks", "kn_area", "ks_area", "damping_ratio", "restitution", "friction", "wall_friction"}},
         {"specimen", {"solid_fraction", "seed"}},
         {"boundary", {"kind"}},

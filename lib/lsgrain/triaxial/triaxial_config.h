@@ -28,6 +28,8 @@ struct TriaxialConfig {
     int copies = 1;                  ///< bodies per shape (or `count` in total, cycling through the shapes)
     int count = 0;                   ///< 0 = shapes x copies; else 1..kMaxTriaxialBodies
     double scale = 1;                ///< size factor applied to every shape
+    std::string shapeSet;            ///< shapes.set: a shape-set file (triaxial/shape_set.h) giving files and scales ("" = files)
+    std::vector<double> fileScales;  ///< with shapes.set: each file's size factor (scale is then 1)
     double density = kDefaultDensity; ///< kg/m^3
     int nodes = 2000;                ///< surface nodes per shape
     int resolution = 50;             ///< voxels per D_eq when a mesh is converted

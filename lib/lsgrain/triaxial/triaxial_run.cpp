@@ -100,7 +100,7 @@ void TriaxialRun::Impl::build(bool resume)
     if (resume) cp = openTriaxialCheckpoint(cpPath, c);  // checksum and config, before use
     doing = "loading the shape library (" + std::to_string(c.files.size()) + " files)";
     ShapeLibraryOptions so;
-    so.grid = c.grid, so.scale = c.scale, so.density = c.density * c.densityScaling, so.nodes = c.nodes, so.resolution = c.resolution;
+    so.grid = c.grid, so.scale = c.scale, so.scales = c.fileScales, so.density = c.density * c.densityScaling, so.nodes = c.nodes, so.resolution = c.resolution;
     so.units = parseLengthUnit(c.units);
     density = so.density;
     shapes = loadShapeLibrary(c.files, so);
