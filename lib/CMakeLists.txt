@@ -121,6 +121,7 @@ add_library(lsgrain
   lsgrain/progress_printer.cpp
   lsgrain/study/seed_statistics.cpp
   lsgrain/triaxial/shape_set.cpp
+  lsgrain/study/study_estimate.cpp
 )
 # The clump stage compiles file by file (changes to one do not rebuild a unity batch), and the
 # light files added after it.
@@ -131,7 +132,7 @@ set_source_files_properties(
   lsgrain/breakage/split_level_set.cpp lsgrain/breakage/fragment_body.cpp lsgrain/breakage/breakage_criterion.cpp
   lsgrain/breakage/grain_stress.cpp lsgrain/breakage/weibull_fit.cpp lsgrain/breakage/crush_test.cpp lsgrain/breakage/crush_series.cpp
   lsgrain/breakage/grain_breakage.cpp lsgrain/breakage/breakage_indices.cpp lsgrain/study/seed_statistics.cpp
-  lsgrain/triaxial/shape_set.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  lsgrain/triaxial/shape_set.cpp lsgrain/study/study_estimate.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 add_library(lsgrain::lsgrain ALIAS lsgrain)
 target_include_directories(lsgrain PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>

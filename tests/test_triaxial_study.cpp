@@ -6,6 +6,8 @@
 #include "lsgrain/abrasion/abrade_files.h"
 #include "lsgrain/generate/ballast_generator.h"
 #include "lsgrain/mesh/save_mesh.h"
+#include "lsgrain/dem/shape_library.h"
+#include "lsgrain/study/study_estimate.h"
 #include "lsgrain/study/triaxial_study.h"
 
 #include <catch2/catch.hpp>
@@ -266,6 +268,28 @@ TEST_CASE("study with seeds: runs.csv holds each run's own summary, levels.csv t
         REQUIRE_THROWS_WITH(readTriaxialStudyConfig(tinyConfig(d, std::string("[study]\nseeds = ") + bad + "\n").string()), Contains("study.toml: study.seeds: "));
 }
 
+TEST_CASE("study estimate: per level and seed, the fresh run's estimate with dt scaled by the mass lost", "[study][triaxial]")
+{
+    const fs::path d = scratch("estimate");
+    const auto cfg = readTriaxialStudyConfig(tinyConfig(d, "[study]\nlevels = [0, 20]\nseeds = [1, 2]\n").string());
+    const StudyEstimate e = estimateStudy(cfg, 8e9);
+    REQUIRE(e.runs.size() == 4);
+    // The fresh set estimated here, as TriaxialRun loads it (8 bodies cycling over the 2 shapes).
+    ShapeLibraryOptions so;
+    so.nodes = cfg.triaxial.nodes, so.resolution = cfg.triaxial.resolution, so.density = cfg.triaxial.density * cfg.triaxial.densityScaling;
+    const auto shapes = loadShapeLibrary(cfg.triaxial.files, so);
+    const TriaxialEstimate fresh = estimateTriaxialRun(cfg.triaxial, shapes, {0, 1, 0, 1, 0, 1, 0, 1}, 8e9);
+    CHECK(e.runs[0].levelPct == 0.0);
+    CHECK(e.runs[1].seed == 2u);
+    CHECK(e.runs[0].dt == fresh.dt);
+    CHECK(e.runs[0].shearSteps == fresh.shearSteps);
+    CHECK(e.runs[2].levelPct == 20.0);
+    CHECK(e.runs[2].dt == Approx(fresh.dt * std::sqrt(0.8)).epsilon(1e-12));  // 20 % of the mass gone: dt ~ sqrt(m)
+    CHECK(e.runs[3].shearSteps == Approx(fresh.shearSteps / std::sqrt(0.8)).epsilon(1e-12));
+    CHECK(e.shearSteps == Approx(2 * fresh.shearSteps * (1 + 1 / std::sqrt(0.8))).epsilon(1e-12));
+    CHECK(!fs::exists(d / "out"));  // nothing written
+}
+
 TEST_CASE("study with breakage: every level breaks grains, the table holds what broke", "[study][triaxial][breakage]")
 {
     const fs::path d = test::scratchDir("study-breakage");
@@ -355,4 +379,16 @@ TEST_CASE("study: the example configs parse with the levels and sizes they state
     CHECK(deg.triaxial.breakage);
     CHECK(deg.triaxial.breakageOptions.criterion.strength == 2e7);
     CHECK(deg.levelsPct == std::vector<double>{0, 30});
+    // The reproduction on the shared real stones (where ../shared is beside the source).
+    if (!fs::is_directory(std::string(LSGRAIN_SOURCE_DIR) + "/../shared/data/scans/stonepacking-3d/stones")) {
+        WARN("../shared/data/scans/stonepacking-3d absent: docs/examples/study_stones.toml not parsed");
+        return;
+    }
+    const auto stones = readTriaxialStudyConfig(ex + "study_stones.toml");
+    CHECK(stones.triaxial.files.size() == 99);
+    CHECK(stones.triaxial.fileScales.size() == 99);
+    CHECK(stones.triaxial.periodic());
+    CHECK(stones.triaxial.resolution == 50);
+    CHECK(stones.seeds == std::vector<unsigned>{1, 2, 3});
+    CHECK(stones.levelsPct.size() == 6);
 }
