@@ -17,6 +17,9 @@ import math
 import os
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from eq10_split import eq10_split  # noqa: E402
+
 JIANG_IM = 0.42  # I_m,c of fresh ballast in the paper (section 5.3, Fig. 15b)
 
 
@@ -133,6 +136,13 @@ def claims(lv):
         v = lv.fresh["qp_70_80_c"] / lv.fresh["qp_0_10_c"]
         return v, None, 0.4 <= v <= 0.6, "-"
 
+    def weights_primary():
+        if not two or not any(k.startswith("w_") and k.endswith("_c") for k in lv.rows[0]):
+            return None
+        sp = eq10_split(lv.fresh, lv.last)
+        ok = sp["weights"] * sp["change"] > 0 and abs(sp["weights"]) > abs(sp["ratios"])
+        return sp["weights"] / sp["change"] if sp["change"] != 0 else 0.0, None, ok, "-"
+
     def w_high():
         keys = [k for k in lv.rows[0] if k.startswith("w_") and k.endswith("_c") and k[2:-2].replace("_", "").isdigit()]
         high = [k for k in keys if int(k.split("_")[1]) >= 40]
@@ -200,6 +210,9 @@ def claims(lv):
          "(q^j/p^j)_c of alpha_c in [70, 80] / in [0, 10] deg, fresh (not measurable where w_c of [70, 80] < 0.01)", "0.4 to 0.6", qp_halved),
         ("S5.2-b", "5.2", "Fig. 14b", "w_c^j of contacts with alpha_c >= 40 deg decreases as abrasion progresses",
          "sum of w_c^j over alpha_c >= 40 deg, " + last + " - fresh", "< 0", w_high),
+        ("S5.2-d", "5.2", "Fig. 14", "abrasion's primary effect on (q/p)_c is on the proportions w_c^j of the contact groups",
+         "share of the change in (q/p)_c, fresh to " + last + ", from the weights (Eq. 10 split: weights + inside groups = 1)",
+         "> 0.5", weights_primary),
         ("S5.3-a", "5.3", "Fig. 15a", "a larger A_l leads to lower I_m",
          "I_m,c at " + last + " - fresh", "< 0", change_claim("I_m_c", True)),
         ("S5.3-b", "5.3", "Fig. 15b", "I_m,c is 0.42 for fresh railway ballast",

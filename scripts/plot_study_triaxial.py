@@ -30,6 +30,7 @@ import plot_triaxial  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from plot_micro import GROUPS, rows  # noqa: E402
+from eq10_split import eq10_split  # noqa: E402
 
 MIN_W = 0.01  # a group carrying under 1 % of p has a meaningless ratio (p^j ~ 0): not drawn
 PAPER_REV = 15  # the paper's specimens: at least 15 D_max wide (section 4.2)
@@ -105,9 +106,11 @@ class Figures:
         self.drawn[stem] = dict(path=path, width_px=w, height_px=h, legend_labels=labels, titles=titles,
                                 per_level=per_level, **extra)
 
-    def dump(self, path):
+    def dump(self, path, **extra):
         with open(path, "w") as f:
-            json.dump({"dir": self.d, "levels": self.levels, "figures": self.drawn}, f, indent=1)
+            json.dump({"dir": self.d, "levels": self.levels, "figures": self.drawn, **extra}, f, indent=1)
+
+
 
 
 def load_micro(run):
@@ -468,6 +471,15 @@ def report(d, levels, settings, drawn):
                                       " → ".join("%.1f" % float(lv["phi_c_deg"]) + (" ± %.1f" % ci(lv, "phi_c_deg") if seeded else "") for lv in levels)),
               "- e0: %s; e_c: %s" % (" → ".join(fmt(lv["e0"]) for lv in levels), " → ".join(fmt(lv["e_c"]) for lv in levels)),
               "- φ_c against α_p (least squares over %s): %s" % (what, fit_text(f, len(x)) if f else "needs two levels of different α_p")]
+    pairs = list(zip(levels, levels[1:])) + ([(levels[0], levels[-1])] if len(levels) > 2 else [])
+    splits = [eq10_split(a, b) for a, b in pairs]
+    lines += ["", "## Eq. 10 split of the change in (q/p)_c", "",
+              "(q/p)_c = Σ_j w_j (q^j/p^j)_c over the α_c groups (Eq. 10, body contacts); the change between two levels "
+              "split exactly into the part from the weights (Σ Δw_j × the two levels' mean ratio) and the part from the "
+              "ratios inside the groups (Σ the mean weight × Δ(q^j/p^j)):", "",
+              "| from A_l (%) | to A_l (%) | Δ(q/p)_c | from the weights w^j | from q^j/p^j inside groups |", "|---|---|---|---|---|"]
+    for sp in splits:
+        lines.append("| %g | %g | %s | %s | %s |" % (sp["from"], sp["to"], fmt(sp["change"]), fmt(sp["weights"]), fmt(sp["ratios"])))
     lines += ["", "## Figures", ""]
     captions = {"fig9_study": "q/p and ε_v against ε1 (Fig. 9)", "fig10_study": "φ_p, φ_c and e0, e_c against A_l (Fig. 10)",
                 "fig11_study": "φ_c against α_p, least squares and R² (Fig. 11)",
@@ -486,6 +498,7 @@ def report(d, levels, settings, drawn):
         f.write("\n".join(lines))
     os.replace(path + ".tmp", path)
     print(path)
+    return splits
 
 
 def main(argv):
@@ -519,9 +532,9 @@ def main(argv):
     fig14(figs, levels, colour)
     fig15(figs, d, levels, colour, settings)
     fig17(figs, levels, colour)
-    report(d, levels, settings, figs.drawn)
+    splits = report(d, levels, settings, figs.drawn)
     if dump:
-        figs.dump(dump)
+        figs.dump(dump, eq10_split=splits)
 
 
 if __name__ == "__main__":

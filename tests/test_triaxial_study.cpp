@@ -92,6 +92,7 @@ TEST_CASE("study: two levels end to end, the table is each level's own summaries
         CHECK(row["q_over_p_c_with_walls"] == s["critical_state"]["q_over_p_c_with_walls"]);
         CHECK(row["q_over_p_c_bodies"] == a["critical_state"]["q_over_p_bodies"]);
         CHECK(row["I_m_c"] == a["critical_state"]["I_m"]);
+        CHECK(row["I_m_c_mean_of_ratios"] == a["critical_state"]["mean_ft_over_fn"]);
         for (const char* k : {"a_c", "a_n", "a_t", "a_cf", "a_s"}) CHECK(row[std::string(k) + "_c"] == a["critical_state"][k]);
         CHECK(row["w_0_10_c"] == a["critical_state"]["w_0_10"]);
         CHECK(row["max_inertial_number"] == s["max_inertial_number"]);

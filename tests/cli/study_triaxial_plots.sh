@@ -99,7 +99,24 @@ if "R^2" not in " ".join(figs.get("fig11_study", {}).get("legend_labels", [])):
     errors.append("fig11_study: no R^2 in the legend")
 if not any("paper" in l for l in figs.get("fig15_study", {}).get("legend_labels", [])):
     errors.append("fig15_study: the paper's end points not in the legend")
+# Eq. 10 split: weights + inside groups = the change of sum_j w_j qp_j, recomputed here from levels.csv.
+rows = sorted(csv.DictReader(open(os.path.join(out, "levels.csv"))), key=lambda r: float(r["level_pct"]))
+def eq10(r):
+    t = 0.0
+    for k in r:
+        if k.startswith("w_") and k.endswith("_c") and float(r[k]) > 0:
+            t += float(r[k]) * float(r["qp_" + k[2:]])
+    return t
+splits = drawn.get("eq10_split", [])
+if len(splits) != 1:
+    errors.append("eq10_split: %d pairs for 2 levels" % len(splits))
+for sp in splits:
+    want = eq10(rows[1]) - eq10(rows[0])
+    if abs(sp["weights"] + sp["ratios"] - sp["change"]) > 1e-12 or abs(sp["change"] - want) > 1e-7:
+        errors.append("eq10_split: %s, recomputed change %g" % (sp, want))
 report = open(os.path.join(out, "report.md")).read()
+if "Eq. 10 split" not in report:
+    errors.append("report.md: no Eq. 10 split table")
 for stem in expected:
     if "(%s.png)" % stem not in report:
         errors.append("report.md does not link %s.png" % stem)

@@ -101,7 +101,7 @@ TableRow levelRow(double level, const ShapeSetStats& sh, double scale, const std
     row.insert(row.end(), {{"e0", get(s, sp, "e0")}, {"e_c", get(sc, sp, "e_c")}, {"phi_p_deg", get(s, sp, "phi_peak_deg")},
                            {"phi_c_deg", get(sc, sp, "phi_c_deg")}, {"q_over_p_c_with_walls", get(sc, sp, "q_over_p_c_with_walls")},
                            {"q_over_p_c_bodies", get(ac, ap, "q_over_p_bodies")}, {"eq11_sum_c", get(ac, ap, "anisotropy_sum")},
-                           {"I_m_c", get(ac, ap, "I_m")}, {"coordination_c", coordC},
+                           {"I_m_c", get(ac, ap, "I_m")}, {"I_m_c_mean_of_ratios", get(ac, ap, "mean_ft_over_fn")}, {"coordination_c", coordC},
                            {"mean_overlap_over_D50_end_compression", overlapEnd}, {"mean_overlap_over_D50_c", overlapC},
                            {"rigid", overlapEnd < 1e-3 && overlapC < 1e-3 ? 1.0 : 0.0},
                            {"max_inertial_number", get(s, sp, "max_inertial_number")},

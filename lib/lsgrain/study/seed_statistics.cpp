@@ -9,7 +9,7 @@ namespace lsgrain {
 
 const std::vector<std::string>& seedStatisticColumns()
 {
-    static const std::vector<std::string> c = {"e0", "e_c", "phi_p_deg", "phi_c_deg", "q_over_p_c_with_walls", "q_over_p_c_bodies", "I_m_c",
+    static const std::vector<std::string> c = {"e0", "e_c", "phi_p_deg", "phi_c_deg", "q_over_p_c_with_walls", "q_over_p_c_bodies", "I_m_c", "I_m_c_mean_of_ratios",
                                                "a_c_c", "a_n_c", "a_t_c", "a_cf_c", "a_s_c", "coordination_c"};
     return c;
 }

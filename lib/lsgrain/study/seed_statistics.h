@@ -13,7 +13,7 @@
 
 namespace lsgrain {
 
-/// e0, e_c, phi_p, phi_c, (q/p)_c both ways, I_m,c, the anisotropies and the coordination.
+/// e0, e_c, phi_p, phi_c, (q/p)_c both ways, I_m,c both ways, the anisotropies and the coordination.
 const std::vector<std::string>& seedStatisticColumns();
 
 /// Student's t quantile t(0.975, df) for df >= 1 (tabulated to 30, then a Cornish-Fisher expansion, error < 1e-4).
