@@ -12,6 +12,7 @@ not measurable) and whether the interval resolves it (yes: the whole interval is
 side of the criterion; no: it straddles it; "-": no interval). Every number comes from the table:
 nothing is typed by hand. Exit 0 whatever the verdicts; 1 for an unreadable table.
 """
+import argparse
 import csv
 import math
 import os
@@ -229,16 +230,12 @@ def claims(lv):
 
 
 def main(argv):
-    out = None
-    if "--out" in argv:
-        k = argv.index("--out")
-        if k + 1 >= len(argv):
-            sys.exit("usage: check_claims.py STUDY [--out claims.csv]")
-        out = argv[k + 1]
-        del argv[k:k + 2]
-    if len(argv) != 1:
-        sys.exit("usage: check_claims.py STUDY [--out claims.csv]")
-    lv = Levels(load(argv[0]))
+    ap = argparse.ArgumentParser(prog="check_claims.py", description="the paper's claims checked against a study's table")
+    ap.add_argument("study", help="a study folder (its levels.csv) or a levels.csv file")
+    ap.add_argument("--out", help="write the claims CSV here (temporary name, then renamed) instead of standard output")
+    a = ap.parse_args(argv)
+    out = a.out
+    lv = Levels(load(a.study))
     lines = [["id", "section", "figure", "statement", "quantity", "value", "ci95", "criterion", "verdict", "resolved"]]
     for cid, sec, fig, text, quantity, criterion, ev in claims(lv):
         r = ev()

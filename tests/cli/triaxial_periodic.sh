@@ -75,14 +75,18 @@ EOF
 if diff -r j1 j2 > diff12.txt; then ok "-j 1 and -j 2: the same bytes ($(wc -l < j1/timeseries.csv) rows)"; else bad "-j 1 and -j 2 differ: $(head -3 diff12.txt)"; fi
 grep -q '"stage": "done"' j1/summary.json && ok "the run ends done" || bad "summary.json: $(head -c 300 j1/summary.json)"
 
+# wait_for_shear DIR PID: until DIR's time series has a shear row 400 steps past a checkpoint (or PID ended).
+wait_for_shear() {
+  for _ in $(seq 1 600); do
+    awk -F, '$3 == 1 && $2 % 1000 == 400' "$1/timeseries.csv" 2>/dev/null | grep -q . && return
+    kill -0 "$2" 2>/dev/null || return
+    sleep 0.1
+  done
+}
 # Killed mid-shear (after a checkpoint in shear), then resumed.
 "$bin" -j 2 triaxial cell.toml --out killed > killed.log 2>&1 &
 pid=$!
-for _ in $(seq 1 600); do
-  awk -F, '$3 == 1 && $2 % 1000 == 400' killed/timeseries.csv 2>/dev/null | grep -q . && break
-  kill -0 $pid 2>/dev/null || break
-  sleep 0.1
-done
+wait_for_shear killed $pid
 kill -9 $pid 2>/dev/null; wait $pid 2>/dev/null
 if grep -q ',1,' killed/timeseries.csv 2>/dev/null && ! grep -q '"stage": "done"' killed/summary.json; then
   "$bin" -j 2 triaxial cell.toml --out killed --resume > resumed.log 2>&1 || bad "resume: $(tail -2 resumed.log)"
@@ -120,11 +124,7 @@ if [ -n "$drv" ] && [ -x "$drv" ]; then
   # Killed (SIGKILL) after a checkpoint in shear on 2 ranks, resumed from its LIGGGHTS restart.
   mpirun -np 2 "$drv" triaxial cell.toml --out ligk > ligk.log 2>&1 &
   pid=$!
-  for _ in $(seq 1 600); do
-    awk -F, '$3 == 1 && $2 % 1000 == 400' ligk/timeseries.csv 2>/dev/null | grep -q . && break
-    kill -0 $pid 2>/dev/null || break
-    sleep 0.1
-  done
+  wait_for_shear ligk $pid
   kill -9 $pid 2>/dev/null; pkill -9 -f "$drv triaxial cell.toml --out ligk"; wait $pid 2>/dev/null
   if grep -q ',1,' ligk/timeseries.csv 2>/dev/null && ! grep -q '"stage": "done"' ligk/summary.json; then
     step=$(tail -1 ligk/timeseries.csv | cut -d, -f2)
