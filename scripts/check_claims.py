@@ -19,7 +19,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from eq10_split import eq10_split  # noqa: E402
+from eq10_split import eq10_split, write_csv  # noqa: E402
 
 JIANG_IM = 0.42  # I_m,c of fresh ballast in the paper (section 5.3, Fig. 15b)
 
@@ -246,9 +246,7 @@ def main(argv):
         lines.append([cid, sec, fig, text, quantity, "%.4g" % v, "" if h is None else "%.3g" % h, criterion,
                       "holds" if ok else "does not hold", res])
     if out:
-        with open(out + ".tmp", "w", newline="") as f:
-            csv.writer(f).writerows(lines)
-        os.replace(out + ".tmp", out)
+        write_csv(out, lines)
     else:
         csv.writer(sys.stdout).writerows(lines)
 

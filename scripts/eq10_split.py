@@ -1,6 +1,10 @@
-"""Eq. 10's split of the change in (q/p)_c between two study levels (rows of levels.csv), for
-scripts/plot_study_triaxial.py and scripts/check_claims.py. Standard library only."""
+"""Helpers of the study-table scripts (scripts/plot_study_triaxial.py, check_claims.py,
+make_shape_set.py): Eq. 10's split of the change in (q/p)_c between two study levels (rows of
+levels.csv), and a CSV writer that fails cleanly. Standard library only."""
+import csv
 import math
+import os
+import sys
 
 
 def eq10_split(a, b):
@@ -19,3 +23,18 @@ def eq10_split(a, b):
         weights += (wb - wa) * (qa + qb) / 2
         ratios += (wa + wb) / 2 * (qb - qa)
     return {"from": a["level_pct"], "to": b["level_pct"], "change": total, "weights": weights, "ratios": ratios}
+
+
+def write_csv(path, rows, header=""):
+    """rows to path through a temporary file; a failed write (a full disk) removes the temporary,
+    leaves an older file as it was and exits with one line."""
+    tmp = path + ".tmp"
+    try:
+        with open(tmp, "w", newline="") as f:
+            f.write(header)
+            csv.writer(f).writerows(rows)
+        os.replace(tmp, path)
+    except OSError as e:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+        sys.exit("%s: %s: %s" % (os.path.basename(sys.argv[0]), path, e.strerror or e))

@@ -23,6 +23,9 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from eq10_split import write_csv  # noqa: E402
+
 MESH = (".stl", ".obj", ".ply", ".off")
 
 
@@ -123,14 +126,9 @@ def main(argv):
         scale = size[j] / i_m
         rows.append((os.path.relpath(os.path.abspath(files[k]), out_dir), scale, i_m, size[j], vol * scale ** 3))
     rows.sort()
-    tmp = o["out"] + ".tmp"
-    with open(tmp, "w", newline="") as f:
-        f.write("# %d stones scaled to %s (band middles), each by its intermediate axis I: make_shape_set.py\n" % (n, o["grading"]))
-        w = csv.writer(f)
-        w.writerow(["file", "scale", "I_m", "target_I_m", "volume_m3"])
-        for r in rows:
-            w.writerow([r[0], "%.9g" % r[1], "%.6g" % r[2], "%.6g" % r[3], "%.6g" % r[4]])
-    os.replace(tmp, o["out"])
+    write_csv(o["out"], [["file", "scale", "I_m", "target_I_m", "volume_m3"]] +
+              [[r[0], "%.9g" % r[1], "%.6g" % r[2], "%.6g" % r[3], "%.6g" % r[4]] for r in rows],
+              "# %d stones scaled to %s (band middles), each by its intermediate axis I: make_shape_set.py\n" % (n, o["grading"]))
     total = sum(r[4] for r in rows)
     print("%s: %d stones; passing by mass (target band middle):" % (o["out"], n))
     for d, p in curve:

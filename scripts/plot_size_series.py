@@ -10,8 +10,8 @@ import csv
 import os
 import sys
 
-import matplotlib
-matplotlib.use("Agg")
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import plot_study  # noqa: E402  (sets the Agg backend; its save: temporary, rename, one line on a full disk)
 import matplotlib.pyplot as plt  # noqa: E402
 
 
@@ -40,9 +40,7 @@ def main(argv):
     axs[0].set_title("critical friction angle (mean over $\\varepsilon_1 \\geq$ 0.4)", fontsize=10)
     axs[1].set_title("critical void ratio (whole specimen)", fontsize=10)
     fig.tight_layout()
-    tmp = argv[1] + ".tmp.png"
-    fig.savefig(tmp, dpi=110)
-    os.replace(tmp, argv[1])
+    plot_study.save(fig, argv[1])
 
 
 if __name__ == "__main__":

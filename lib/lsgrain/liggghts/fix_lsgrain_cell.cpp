@@ -116,8 +116,8 @@ void FixLsgrainCell::sums()
     // Every body contact of the pass on every rank, in our engine's list order (a, b), so that
     // loveWeberStress and the modulus sum the same numbers in the same order (Simulation::forces).
     constexpr std::size_t kEntry = 20;  // a, b, fn, ft, shift, x_a, x_b, modulus term
-    std::vector<double> local;
-    local.reserve(kEntry * pair_->records.size());
+    std::vector<double>& local = local_;  // members: no allocation per step once grown
+    local.clear();
     for (std::size_t k = 0; k < pair_->records.size(); ++k) {
         const ContactRecord& r = pair_->records[k];
         const PairLsgrain::CellTerm& t = pair_->cellTerms[k];
@@ -132,8 +132,10 @@ void FixLsgrainCell::sums()
         const double *p = &all[kEntry * x], *q = &all[kEntry * y];
         return p[0] != q[0] ? p[0] < q[0] : p[1] < q[1];
     });
-    std::vector<ContactRecord> records(n);
-    std::vector<Body> bodies(std::size_t(atom->natoms));
+    std::vector<ContactRecord>& records = records_;
+    std::vector<Body>& bodies = bodies_;
+    records.assign(n, ContactRecord{});
+    bodies.resize(std::size_t(atom->natoms));  // only the positions of bodies in contact are read
     modulus_.setZero();
     for (std::size_t k = 0; k < n; ++k) {
         const double* e = &all[kEntry * order[k]];

@@ -13,11 +13,14 @@
 // and modulus go into restart files. Units: SI.
 #pragma once
 #include "lsgrain/dem/cell_servo.h"
+#include "lsgrain/dem/contact_record.h"
+#include "lsgrain/dem/rigid_body.h"
 #include "lsgrain/dem/periodic_cell.h"
 
 #include "fix.h"
 
 #include <Eigen/Core>
+#include <vector>
 
 namespace lsgrain {
 
@@ -59,6 +62,9 @@ private:
     bool controlled_ = false, shear_ = false;
     double axialSpeed_ = 0;
     PairLsgrain* pair_ = nullptr;
+    std::vector<double> local_;          // sums(): this rank's contacts (reused each step)
+    std::vector<ContactRecord> records_;
+    std::vector<Body> bodies_;
 };
 
 }  // namespace lsgrain
